@@ -11,6 +11,9 @@
 #include "apps/deck_limits.h"
 #include "apps/deck_reader.h"
 #include "apps/input_error.h"
+#include "fem/table_grain.h"
+#include "fem/tapered_grain.h"
+#include "numerics/number_text.h"
 
 namespace vmbeam::app {
 
@@ -35,12 +38,10 @@ int count_at_least(DeckReader& r, const std::string& key, long long fallback, lo
   return static_cast<int>(v);
 }
 
-// The grain of a segment: prefix is "grain" or "segment.N.grain". Two forms:
-// m0 (total initial mass per length, case included, as the paper's 5.15) with burn_rate,
-// or propellant_mass with burnout_time (or burn_rate).
-GrainSpec read_grain(DeckReader& r, const std::string& prefix, double case_mass,
-                     const std::string& case_key) {
-  GrainSpec g;
+// The uniform grain: m0 (total initial mass per length, case included, as the paper's 5.15)
+// with burn_rate, or propellant_mass with burnout_time (or burn_rate).
+void read_uniform_grain(DeckReader& r, const std::string& prefix, double case_mass, const std::string& case_key,
+                        GrainSpec& g) {
   const bool has_m0 = r.has(prefix + ".m0");
   const bool has_prop = r.has(prefix + ".propellant_mass");
   if (has_m0 && has_prop) {
@@ -52,7 +53,7 @@ GrainSpec read_grain(DeckReader& r, const std::string& prefix, double case_mass,
     r.number(prefix + ".burnout_time");
     if (r.has(prefix + ".burn_rate") || r.has(prefix + ".burnout_time"))
       throw InputError(prefix + ".m0", "", "missing: a burn needs " + prefix + ".m0 or " + prefix + ".propellant_mass");
-    return g;  // an inert segment
+    return;  // an inert segment
   }
   if (has_m0) {
     const double m0 = positive(prefix + ".m0", r.require_number(prefix + ".m0"));
@@ -74,7 +75,120 @@ GrainSpec read_grain(DeckReader& r, const std::string& prefix, double case_mass,
   }
   if (rate) g.burn_rate = non_negative(prefix + ".burn_rate", *rate);
   if (tb) g.burn_rate = g.propellant_mass / positive(prefix + ".burnout_time", *tb);
+  g.propellant_mass_min = g.propellant_mass;
+}
+
+// The table kind's rows: grain.mass is an array of arrays of numbers, named "mass[i][j]".
+std::vector<std::vector<double>> read_rows(DeckReader& r, const std::string& key) {
+  r.touch(key);
+  if (!r.has(key)) throw InputError(key, "", "missing; one array of masses per length per time is required");
+  if (r.value_text(key) != "an array") throw InputError(key, r.value_text(key), "must be an array of rows (arrays of numbers)");
+  std::vector<std::vector<double>> rows;
+  for (std::size_t i = 0; r.has(key + "." + std::to_string(i)); ++i) {
+    const std::string dotted = key + "." + std::to_string(i);
+    const std::string named = key + numerics::index_text(i);
+    try {
+      rows.push_back(*r.numbers(dotted));
+    } catch (const InputError& e) {
+      // DeckReader names an array element by its dotted path; the deck writes mass[i][j].
+      std::string k = e.key();
+      if (k.rfind(dotted, 0) == 0) k = named + k.substr(dotted.size());
+      throw InputError(k, e.value(), e.reason() == "must be an array of numbers" ? "must be a row: an array of numbers" : e.reason());
+    }
+  }
+  return rows;
+}
+
+// The tapered kind: propellant_mass_aft and _fwd with burnout_time, or with
+// burnout_time_aft and burnout_time_fwd.
+void read_tapered_grain(DeckReader& r, const std::string& prefix, GrainSpec& g) {
+  g.mass_aft = non_negative(prefix + ".propellant_mass_aft", r.require_number(prefix + ".propellant_mass_aft"));
+  g.mass_fwd = non_negative(prefix + ".propellant_mass_fwd", r.require_number(prefix + ".propellant_mass_fwd"));
+  const auto tb = r.number(prefix + ".burnout_time");
+  const auto ta = r.number(prefix + ".burnout_time_aft");
+  const auto tf = r.number(prefix + ".burnout_time_fwd");
+  if (tb && (ta || tf)) {
+    throw InputError(prefix + ".burnout_time", format_value(*tb),
+                     "give either " + prefix + ".burnout_time or " + prefix + ".burnout_time_aft and " + prefix +
+                         ".burnout_time_fwd, not both");
+  }
+  if (tb) {
+    g.burnout_aft = g.burnout_fwd = positive(prefix + ".burnout_time", *tb);
+  } else if (ta && tf) {
+    g.burnout_aft = positive(prefix + ".burnout_time_aft", *ta);
+    g.burnout_fwd = positive(prefix + ".burnout_time_fwd", *tf);
+  } else {
+    const std::string missing = ta ? prefix + ".burnout_time_fwd" : tf ? prefix + ".burnout_time_aft" : prefix + ".burnout_time";
+    throw InputError(missing, "", "missing: a tapered grain needs " + prefix + ".burnout_time or both " + prefix +
+                                      ".burnout_time_aft and " + prefix + ".burnout_time_fwd");
+  }
+}
+
+// The end-burner kind: propellant_mass, burn_from and front_speed or burnout_time.
+void read_end_burner_grain(DeckReader& r, const std::string& prefix, double case_mass, const std::string& case_key,
+                           double length, GrainSpec& g) {
+  g.propellant_mass = positive(prefix + ".propellant_mass", r.require_number(prefix + ".propellant_mass"));
+  g.burn_from = choice(r, prefix + ".burn_from", fem::BurnFace::aft);
+  const auto v = r.number(prefix + ".front_speed");
+  const auto tb = r.number(prefix + ".burnout_time");
+  if (v && tb) {
+    throw InputError(prefix + ".burnout_time", format_value(*tb),
+                     "give either " + prefix + ".front_speed or " + prefix + ".burnout_time, not both");
+  }
+  if (!v && !tb) {
+    throw InputError(prefix + ".front_speed", "", "missing: an end-burner needs " + prefix + ".front_speed or " +
+                                                     prefix + ".burnout_time");
+  }
+  g.front_speed = v ? positive(prefix + ".front_speed", *v) : length / positive(prefix + ".burnout_time", *tb);
+  if (!(case_mass > 0.0)) {
+    throw InputError(case_key, format_value(case_mass),
+                     "an end-burner (" + prefix + ".kind) needs a case mass: behind its front the propellant is "
+                     "gone, and the segment would have no mass there");
+  }
+}
+
+// The grain of a segment: prefix is "grain" or "segment.N.grain"; grain.kind selects the
+// model, "uniform" by default (the keys of the other kinds are in README, "The grain").
+GrainSpec read_grain(DeckReader& r, const std::string& prefix, double case_mass, const std::string& case_key,
+                     double length) {
+  GrainSpec g;
+  g.key = prefix;
+  g.kind = choice(r, prefix + ".kind", GrainKind::uniform);
+  switch (g.kind) {
+    case GrainKind::uniform: read_uniform_grain(r, prefix, case_mass, case_key, g); break;
+    case GrainKind::table:
+      g.x = r.numbers(prefix + ".x").value_or(std::vector<double>{});
+      if (!r.has(prefix + ".x")) throw InputError(prefix + ".x", "", "missing; the table's body coordinates are required");
+      g.t = r.numbers(prefix + ".t").value_or(std::vector<double>{});
+      if (!r.has(prefix + ".t")) throw InputError(prefix + ".t", "", "missing; the table's times are required");
+      g.mass = read_rows(r, prefix + ".mass");
+      break;
+    case GrainKind::tapered: read_tapered_grain(r, prefix, g); break;
+    case GrainKind::end_burner: read_end_burner_grain(r, prefix, case_mass, case_key, length, g); break;
+  }
   return g;
+}
+
+// The grain model of a non-uniform kind on its segment, validated by the fem library (its
+// parameter names are the deck's keys under the grain's table), and the initial mass per
+// length it gives: the mean and the smallest value over the segment.
+void build_grain_model(SegmentSpec& s) {
+  GrainSpec& g = s.grain;
+  if (g.uniform()) return;
+  with_deck_keys({}, g.key, [&] {
+    switch (g.kind) {
+      case GrainKind::uniform: break;
+      case GrainKind::table: g.model = std::make_shared<fem::TableGrain>(g.x, g.t, g.mass, s.x_aft, s.x_fwd); break;
+      case GrainKind::tapered:
+        g.model = std::make_shared<fem::TaperedGrain>(s.x_aft, s.x_fwd, g.mass_aft, g.mass_fwd, g.burnout_aft, g.burnout_fwd);
+        break;
+      case GrainKind::end_burner:
+        g.model = std::make_shared<fem::EndBurnerGrain>(s.x_aft, s.x_fwd, g.propellant_mass, g.burn_from, g.front_speed);
+        break;
+    }
+  });
+  g.propellant_mass = fem::propellant_mass(*g.model, s.x_aft, s.x_fwd, 0.0) / s.length;
+  g.propellant_mass_min = fem::propellant_mass_min(*g.model, s.x_aft, s.x_fwd, 0.0);
 }
 
 // Grading beyond a factor of 1000 between end and middle elements makes the element
@@ -107,6 +221,21 @@ dyn::IntegratorParameters integrator_parameters(const SolverSpec& s) {
   return p;
 }
 
+std::string GrainSpec::mass_key() const {
+  switch (kind) {
+    case GrainKind::uniform: return from_m0 ? "m0" : "propellant_mass";
+    case GrainKind::table: return "mass";
+    case GrainKind::tapered: return mass_aft <= mass_fwd ? "propellant_mass_aft" : "propellant_mass_fwd";
+    case GrainKind::end_burner: return "propellant_mass";
+  }
+  return "propellant_mass";
+}
+
+double GrainSpec::burnout_time() const {
+  if (model) return model->burnout_time();
+  return burn_rate > 0.0 ? propellant_mass / burn_rate : std::numeric_limits<double>::infinity();
+}
+
 double Deck::length() const {
   double L = 0.0;
   for (const auto& s : segments) L += s.length;
@@ -127,7 +256,21 @@ void Deck::check_mass_positive_until(double t, const std::string& key) const {
   }
   for (std::size_t k = 0; k < segments.size(); ++k) {
     const auto& s = segments[k];
-    if (s.case_mass > 0.0 || s.grain.burn_rate <= 0.0) continue;
+    if (s.case_mass > 0.0) continue;
+    if (!s.grain.uniform()) {
+      // Burning out point by point, the grain leaves a massless stretch from its first
+      // burnout on (a table's first row with a zero on the segment, the tapered grain's
+      // earlier end).
+      const double tv = s.grain.model->depletion_time();
+      if (t >= tv) {
+        throw InputError(key, format_value(t),
+                         "the mass per length of segment " + std::to_string(k) + " vanishes at t = " + format_value(tv) +
+                             " (the " + std::string(option_name(s.grain.kind)) + " grain " + s.grain.key +
+                             " burns out there first, with no case mass); end before it or give a case mass");
+      }
+      continue;
+    }
+    if (s.grain.burn_rate <= 0.0) continue;
     const double tb = s.grain.propellant_mass / s.grain.burn_rate;
     if (t >= tb) {
       throw InputError(key, format_value(t),
@@ -156,7 +299,7 @@ Deck parse_deck(toml::table root, const std::vector<std::string>& overrides,
     SegmentSpec s = read_section(r, "body");
     s.elements = count_at_least(r, "mesh.elements", 20, 1);
     s.grading = graded("mesh.grading", r.number("mesh.grading").value_or(1.0));
-    s.grain = read_grain(r, "grain", s.case_mass, "body.case_mass");
+    s.grain = read_grain(r, "grain", s.case_mass, "body.case_mass", s.length);
     d.segments.push_back(s);
   } else {
     const bool shared_grain = r.has("grain");
@@ -166,7 +309,7 @@ Deck parse_deck(toml::table root, const std::vector<std::string>& overrides,
       s.elements = count_at_least(r, p + ".elements", 10, 1);
       s.grading = graded(p + ".grading", r.number(p + ".grading").value_or(1.0));
       const bool own = r.has(p + ".grain");
-      s.grain = read_grain(r, own || !shared_grain ? p + ".grain" : "grain", s.case_mass, p + ".case_mass");
+      s.grain = read_grain(r, own || !shared_grain ? p + ".grain" : "grain", s.case_mass, p + ".case_mass", s.length);
       s.own_grain = own || !shared_grain;
       d.segments.push_back(s);
     }
@@ -176,6 +319,14 @@ Deck parse_deck(toml::table root, const std::vector<std::string>& overrides,
   }
 
   const double L = d.length();
+  // The segments' places on the body axis, aft to forward, then the grains that need them.
+  double x_aft = -0.5 * L;
+  for (SegmentSpec& s : d.segments) {
+    s.x_aft = x_aft;
+    x_aft += s.length;
+    s.x_fwd = &s == &d.segments.back() ? 0.5 * L : x_aft;
+    build_grain_model(s);
+  }
   const int npm = r.table_count("point_mass");
   for (int k = 0; k < npm; ++k) {
     const std::string p = "point_mass." + std::to_string(k);
@@ -199,7 +350,7 @@ Deck parse_deck(toml::table root, const std::vector<std::string>& overrides,
   double latest = 0.0;
   for (const auto& s : d.segments) {
     d.flow_context.propellant_mass += s.grain.propellant_mass * s.length;
-    if (s.grain.burn_rate > 0.0) latest = std::max(latest, s.grain.propellant_mass / s.grain.burn_rate);
+    if (std::isfinite(s.grain.burnout_time())) latest = std::max(latest, s.grain.burnout_time());
   }
   if (latest > 0.0) d.flow_context.grain_burnout_time = latest;
   d.flow = read_flow(r, d.flow_context);
@@ -207,10 +358,12 @@ Deck parse_deck(toml::table root, const std::vector<std::string>& overrides,
     // One source of truth: a mass-flow history drives the grain's burning, so what leaves
     // the grain passes the nozzle exactly; a grain burn rate beside it would be a second.
     for (std::size_t k = 0; k < d.segments.size(); ++k) {
-      if (d.segments[k].grain.burn_rate > 0.0) {
+      const GrainSpec& g = d.segments[k].grain;
+      if (g.burn_rate > 0.0 || !g.uniform()) {
         throw InputError("flow.mass_flow.shape", "\"" + d.flow.mass_flow_shape + "\"",
-                         "a mass-flow history and a grain burn rate (segment " + std::to_string(k) +
-                             ") are two sources of the burn; give one");
+                         "a mass-flow history and a grain " +
+                             (g.uniform() ? std::string("burn rate") : g.key + ".kind = \"" + std::string(option_name(g.kind)) + "\"") +
+                             " (segment " + std::to_string(k) + ") are two sources of the burn; give one");
       }
     }
   }

@@ -1,21 +1,72 @@
 // The parsed, validated input deck: what the body is, how it is loaded and how to solve.
 #pragma once
 
+#include <array>
+#include <memory>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <toml++/toml.h>
 
 #include "apps/deck_flow.h"
 #include "apps/options.h"
+#include "fem/end_burner_grain.h"
+#include "fem/grain.h"
 
 namespace vmbeam::app {
 
-/// Propellant of one segment: initial propellant mass per length and burn rate.
+/// grain.kind: how the propellant of a segment is laid out and burns (README "The grain").
+enum class GrainKind {
+  uniform,     ///< uniform along the segment, burning at a constant rate (paper 5.15)
+  table,       ///< m_prop(x, t) tabulated, bilinear in between
+  tapered,     ///< linear in x, burning out together or point by point
+  end_burner,  ///< uniform, burning from one face with a moving front
+};
+
+template <>
+struct OptionNames<GrainKind> {
+  static constexpr std::array<std::pair<GrainKind, std::string_view>, 4> table{
+      {{GrainKind::uniform, "uniform"},
+       {GrainKind::table, "table"},
+       {GrainKind::tapered, "tapered"},
+       {GrainKind::end_burner, "end-burner"}}};
+};
+template <>
+struct OptionNames<fem::BurnFace> {
+  static constexpr std::array<std::pair<fem::BurnFace, std::string_view>, 2> table{
+      {{fem::BurnFace::aft, "aft"}, {fem::BurnFace::forward, "forward"}}};
+};
+
+/// Propellant of one segment. Every kind gives the initial mass per length (its mean and its
+/// smallest value over the segment); the uniform kind also its burn rate, the others their
+/// grain model.
 struct GrainSpec {
-  double propellant_mass = 0.0;  ///< per unit length at ignition
-  double burn_rate = 0.0;        ///< mass per unit length per unit time
+  GrainKind kind = GrainKind::uniform;
+  std::string key = "grain";     ///< the deck table: "grain" or "segment.N.grain"
+  double propellant_mass = 0.0;  ///< per unit length at ignition (other kinds: the mean over the segment)
+  double propellant_mass_min = 0.0;  ///< the smallest propellant per length over the segment at t = 0
+  double burn_rate = 0.0;        ///< uniform: mass per unit length per unit time (0 for the other kinds)
   bool from_m0 = false;          ///< given as m0 (the paper's form) rather than propellant_mass
+  // table: grain.x, grain.t, grain.mass (one row per time)
+  std::vector<double> x, t;
+  std::vector<std::vector<double>> mass;
+  // tapered: grain.propellant_mass_aft, _fwd and the burnout time of each end
+  double mass_aft = 0.0, mass_fwd = 0.0, burnout_aft = 0.0, burnout_fwd = 0.0;
+  // end-burner: grain.burn_from and the front speed (grain.front_speed, or length / burnout_time)
+  fem::BurnFace burn_from = fem::BurnFace::aft;
+  double front_speed = 0.0;
+  /// The grain of every kind but uniform, built and validated with the segment's position
+  /// when the deck is read (the uniform grain is built with the flow, which may drive it).
+  std::shared_ptr<const fem::Grain> model;
+
+  bool uniform() const { return kind == GrainKind::uniform; }
+  /// The key under `key` that gives the initial mass per length ("m0", "propellant_mass",
+  /// "mass", "propellant_mass_aft" or "_fwd": the smaller), for messages.
+  std::string mass_key() const;
+  /// When the grain is exhausted (infinity if it does not burn).
+  double burnout_time() const;
 };
 
 struct SegmentSpec {
@@ -26,6 +77,8 @@ struct SegmentSpec {
   double case_mass = 0.0;
   int elements = 0;
   double grading = 1.0;
+  double x_aft = 0.0;  ///< body coordinate of the segment's aft end
+  double x_fwd = 0.0;  ///< and of its forward end
   GrainSpec grain;
   bool own_grain = false;  ///< [[segment]] form: the segment has its own grain table
 };
@@ -104,7 +157,8 @@ struct Deck {
   SeriesSpec series;
   double length() const;
   /// Throws InputError when the mass per length of a segment would vanish at or before
-  /// time t (burnout of a grain whose segment has no case mass); `key` names the time.
+  /// time t (burnout of a grain whose segment has no case mass, or the first point of a
+  /// non-uniform grain to burn out: fem::Grain::depletion_time); `key` names the time.
   void check_mass_positive_until(double t, const std::string& key) const;
 };
 

@@ -67,7 +67,8 @@ void require_range(const std::string& what, double q, const std::vector<Factor>&
                        format_value(lo) + " to " + format_value(hi) + ")");
 }
 
-// Keys of one segment: "body" / "grain" for the [body] form, "segment.N" / its grain otherwise.
+// Keys of one segment: "body" / "grain" for the [body] form, "segment.N" / its grain otherwise;
+// `mass` is the key that sets the segment's smallest mass per length at t = 0.
 struct SegmentKeys {
   std::string section, grain, elements, mass;
 };
@@ -84,10 +85,13 @@ SegmentKeys keys_of(const Deck& d, std::size_t k) {
     s.elements = s.section + ".elements";
   }
   const SegmentSpec& seg = d.segments[k];
-  s.mass = seg.grain.propellant_mass > 0.0 ? s.grain + (seg.grain.from_m0 ? ".m0" : ".propellant_mass")
-                                           : s.section + ".case_mass";
+  s.mass = seg.grain.propellant_mass_min > 0.0 ? s.grain + "." + seg.grain.mass_key() : s.section + ".case_mass";
   return s;
 }
+
+// The smallest mass per length of a segment at t = 0: it sets the largest wave speed and
+// element eigenvalues (for a uniform grain it is the segment's mass per length).
+double line_mass_min(const SegmentSpec& s) { return s.case_mass + s.grain.propellant_mass_min; }
 
 // The smallest element length of a segment (the graded lengths of fem::make_mesh).
 double smallest_element(const SegmentSpec& s) {
@@ -153,7 +157,7 @@ double highest_element_frequency(const Deck& d) {
   const double beam = unit_element_eigenvalue(true, d.mesh.mass, d.mesh.quadrature_points);
   double lambda = 0.0;
   for (const SegmentSpec& s : d.segments) {
-    const double m = s.case_mass + s.grain.propellant_mass;
+    const double m = line_mass_min(s);
     const double h = smallest_element(s);
     lambda = std::max({lambda, bar * s.E * s.area / (m * h * h), beam * s.E * s.I / (m * h * h * h * h)});
   }
@@ -169,8 +173,15 @@ void check_derived_quantities(const Deck& d) {
   for (std::size_t k = 0; k < d.segments.size(); ++k) {
     const SegmentSpec& s = d.segments[k];
     const SegmentKeys keys = keys_of(d, k);
-    const double m = s.case_mass + s.grain.propellant_mass;
+    const double m = line_mass_min(s);
     if (!(m > 0.0)) {
+      if (!s.grain.uniform()) {
+        throw InputError(keys.mass, format_value(m),
+                         "the mass per length of segment " + std::to_string(k) + " is 0 at t = 0 where the " +
+                             std::string(option_name(s.grain.kind)) +
+                             " grain has no propellant and there is no case mass: the wave speed there is "
+                             "unbounded; give " + keys.section + ".case_mass");
+      }
       throw InputError(keys.mass, format_value(m),
                        "segment " + std::to_string(k) + " has no mass at t = 0 (no propellant and no case mass): "
                        "its mass matrix is singular; give " + keys.section + ".case_mass or a grain");
@@ -191,7 +202,7 @@ void check_derived_quantities(const Deck& d) {
     beam_f.push_back({keys.elements, static_cast<double>(s.elements), 4});
     require_range("the highest axial element eigenvalue omega_max^2", bar * s.E * s.area / (m * h * h), bar_f);
     require_range("the highest bending element eigenvalue omega_max^2", beam * s.E * s.I / (m * h * h * h * h), beam_f);
-    mass += m * s.length;
+    mass += (s.case_mass + s.grain.propellant_mass) * s.length;
     stiffest_EA = std::max(stiffest_EA, s.E * s.area);
     if (s.E * s.area < softest_EA) {
       softest_EA = s.E * s.area;

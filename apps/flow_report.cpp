@@ -161,6 +161,42 @@ json flow_report(const FlowDeck& flow, const FlowContext& ctx, double t,
   return j;
 }
 
+json grain_report(const Deck& deck, const fem::Body& body) {
+  json out = json::array();
+  for (std::size_t k = 0; k < deck.segments.size(); ++k) {
+    const SegmentSpec& s = deck.segments[k];
+    const fem::Grain& g = body.segment_grain(static_cast<int>(k));
+    const double mass = fem::propellant_mass(g, s.x_aft, s.x_fwd, 0.0);
+    json j;
+    j["segment"] = k;
+    j["key"] = s.grain.key;
+    j["kind"] = std::string(option_name(s.grain.kind));
+    j["propellant_mass"] = mass;
+    j["propellant_center"] = mass > 0.0 ? json(fem::propellant_moment(g, s.x_aft, s.x_fwd, 0.0) / mass) : json(nullptr);
+    j["mass_flow"] = -fem::propellant_mass_rate(g, s.x_aft, s.x_fwd, 0.0);
+    j["burnout_time"] = num(mass > 0.0 ? g.burnout_time() : std::numeric_limits<double>::infinity());
+    j["depletion_time"] = num(mass > 0.0 ? g.depletion_time() : std::numeric_limits<double>::infinity());
+    out.push_back(j);
+  }
+  return out;
+}
+
+std::string grain_report_text(const json& report) {
+  std::string s;
+  for (const auto& j : report) {
+    std::string line = fmt::format("  grain of segment {:<6}{} ({}): propellant {}", j["segment"].get<std::size_t>(),
+                                   j["key"].get<std::string>(), j["kind"].get<std::string>(), text(j["propellant_mass"]));
+    if (j["propellant_center"].is_number()) line += ", centre at x = " + text(j["propellant_center"]);
+    if (j["burnout_time"].is_number()) {
+      line += ", burns " + text(j["mass_flow"]) + " per unit time at t = 0, burnout at " + text(j["burnout_time"]);
+      if (j["depletion_time"].get<double>() < j["burnout_time"].get<double>())
+        line += " (first point burned out at " + text(j["depletion_time"]) + ")";
+    }
+    s += line + "\n";
+  }
+  return s;
+}
+
 std::string flow_report_text(const json& j) {
   std::string s;
   auto line = [&](const std::string& label, const std::string& value) {

@@ -5,7 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/deck.h"
 #include "apps/deck_flow.h"
+#include "fem/body.h"
 #include "fluid/chamber_flow.h"
 
 namespace vmbeam::app {
@@ -29,6 +31,16 @@ nlohmann::json flow_report(const FlowDeck& flow, const FlowContext& ctx, double 
 /// the grain (its nozzle_mass_flow() is the whole motor's flow).
 nlohmann::json flow_report(const FlowDeck& flow, const FlowContext& ctx, double t,
                            const fluid::ChamberFlowProfile& profile, double rigid_acceleration);
+
+/// Every segment's grain, aft to forward, as a JSON array (README, "check --json"): segment,
+/// key (its deck table), kind, propellant_mass (the segment's at t = 0), propellant_center
+/// (its centre as a body coordinate; null without propellant), mass_flow (what it burns per
+/// unit time at t = 0), burnout_time (null if it does not burn) and depletion_time (the
+/// first time a point of it has burned out). `body` is build_body(deck).
+nlohmann::json grain_report(const Deck& deck, const fem::Body& body);
+
+/// The grain report as text lines for the human-readable check output.
+std::string grain_report_text(const nlohmann::json& report);
 
 /// The report as indented text lines for the human-readable check output; every line,
 /// the last included, ends with a newline.

@@ -15,7 +15,9 @@ fem::Body build_body(const Deck& deck) {
   for (const SegmentSpec& s : deck.segments) {
     divisions.push_back({s.length, s.elements, s.grading});
     sections.push_back({s.E, s.area, s.I, s.case_mass});
-    if (history && total > 0.0) {
+    if (s.grain.model) {
+      grains.push_back(s.grain.model);  // a table, tapered or end-burner grain (deck.h)
+    } else if (history && total > 0.0) {
       // The history drives the burn (docs/deck_flow.md): every grain burns the same share.
       grains.push_back(std::make_shared<fem::ProportionalGrain>(
           s.grain.propellant_mass, [h = *history, total](double t) { return h.burned(t) / total; },
@@ -34,7 +36,12 @@ fem::Body build_body(const Deck& deck) {
 double grain_mass_flow(const Deck& deck, double t) {
   double rate = 0.0;
   for (const SegmentSpec& s : deck.segments) {
-    if (s.grain.burn_rate > 0.0 && t < s.grain.propellant_mass / s.grain.burn_rate) rate += s.grain.burn_rate * s.length;
+    if (s.grain.model) {
+      // What the grain loses is what it sends to the nozzle (continuity, 4.1).
+      rate -= fem::propellant_mass_rate(*s.grain.model, s.x_aft, s.x_fwd, t);
+    } else if (s.grain.burn_rate > 0.0 && t < s.grain.propellant_mass / s.grain.burn_rate) {
+      rate += s.grain.burn_rate * s.length;
+    }
   }
   return nozzle_mass_flow(deck.flow, t, rate);
 }

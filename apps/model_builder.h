@@ -11,11 +11,12 @@
 
 namespace vmbeam::app {
 
-/// The element model: one mesh over all segments, their sections, uniform grains and the
-/// point masses.
+/// The element model: one mesh over all segments, their sections, grains (uniform, or the
+/// deck's table, tapered and end-burner models) and the point masses.
 fem::Body build_body(const Deck& deck);
 
-/// The whole-motor mass flow at the nozzle at time t (the history's, or the grains' burn).
+/// The whole-motor mass flow at the nozzle at time t (the history's, or the grains' burn:
+/// minus the rate of their propellant mass).
 double grain_mass_flow(const Deck& deck, double t);
 
 /// The end forces at time t from the fluid model: forward closure p A_F, nozzle

@@ -30,11 +30,13 @@ int verb_check(const Deck& deck, const VerbOptions& opt) {
   const double tb = body.burnout_time();
   j["burnout_time"] = std::isfinite(tb) ? nlohmann::json(tb) : nlohmann::json(nullptr);
   j["mass_at_burnout"] = std::isfinite(tb) ? nlohmann::json(body.mass_moments(tb).mass) : nlohmann::json(nullptr);
+  j["grains"] = grain_report(deck, body);
   nlohmann::json ws = nlohmann::json::array();
   double wave_speed = 0.0;
   for (int k = 0; k < body.segment_count(); ++k) {
     const auto& s = deck.segments[k];
-    const double c = std::sqrt(s.E * s.area / (s.case_mass + s.grain.propellant_mass));
+    // The largest in the segment: where its mass per length is smallest.
+    const double c = std::sqrt(s.E * s.area / (s.case_mass + s.grain.propellant_mass_min));
     ws.push_back(c);
     wave_speed = std::max(wave_speed, c);
   }
@@ -72,6 +74,7 @@ int verb_check(const Deck& deck, const VerbOptions& opt) {
   fmt::print("  length                 {:g}\n  elements               {}\n", deck.length(), body.mesh().element_count());
   fmt::print("  total mass at t = 0    {:.6g}\n", mm.mass);
   if (std::isfinite(tb)) fmt::print("  burnout time           {:.6g}  (mass then {:.6g})\n", tb, j["mass_at_burnout"].get<double>());
+  fmt::print("{}", grain_report_text(j["grains"]));
   fmt::print("  wave speed sqrt(EA/m)  {:.6g}\n", wave_speed);
   fmt::print("  rigid acceleration     {:.6g}", j["rigid_acceleration"].get<double>());
   if (deck.flight.gravity > 0.0) fmt::print("  ({:.5g} g)", j["rigid_acceleration_g"].get<double>());

@@ -1,6 +1,9 @@
 # vmbeam_fem: mesh, sections, grain, element kernels, assembly and frozen-time modal analysis.
 add_library(vmbeam_fem
   grain.cpp
+  table_grain.cpp
+  tapered_grain.cpp
+  end_burner_grain.cpp
   mesh.cpp
   body.cpp
   element_kernels.cpp

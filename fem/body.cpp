@@ -36,14 +36,17 @@ Body::MassMoments Body::mass_moments(double t, int quadrature_points) const {
   MassMoments mm;
   for (int e = 0; e < mesh_.element_count(); ++e) {
     const double x0 = mesh_.x[mesh_.elements[e].n0];
-    const double h = mesh_.element_length(e);
-    for (int q = 0; q < rule.size(); ++q) {
-      const double x = x0 + 0.5 * h * (rule.points[q] + 1.0);
-      const double dm = line_mass(e, x, t) * rule.weights[q] * 0.5 * h;
-      mm.mass += dm;
-      mm.first += dm * x;
-      mm.second += dm * x * x;
-    }
+    // Each piece on which the grain is smooth gets the whole rule: a burning front inside the
+    // element would otherwise cost O(h) and make M(t) jump as it crosses a Gauss point.
+    for_each_smooth_piece(element_grain(e), x0, mesh_.x[mesh_.elements[e].n1], t, [&](double a, double b) {
+      for (int q = 0; q < rule.size(); ++q) {
+        const double x = a + 0.5 * (b - a) * (rule.points[q] + 1.0);
+        const double dm = line_mass(e, x, t) * rule.weights[q] * 0.5 * (b - a);
+        mm.mass += dm;
+        mm.first += dm * x;
+        mm.second += dm * x * x;
+      }
+    });
   }
   for (const auto& p : points_) {
     mm.mass += p.mass;
@@ -58,10 +61,14 @@ double Body::mass_rate(double t, int quadrature_points) const {
   double rate = 0.0;
   for (int e = 0; e < mesh_.element_count(); ++e) {
     const double x0 = mesh_.x[mesh_.elements[e].n0];
-    const double h = mesh_.element_length(e);
-    for (int q = 0; q < rule.size(); ++q)
-      rate += line_mass_rate(e, x0 + 0.5 * h * (rule.points[q] + 1.0), t) * rule.weights[q] * 0.5 * h;
+    for_each_smooth_piece(element_grain(e), x0, mesh_.x[mesh_.elements[e].n1], t, [&](double a, double b) {
+      for (int q = 0; q < rule.size(); ++q)
+        rate += line_mass_rate(e, a + 0.5 * (b - a) * (rule.points[q] + 1.0), t) * rule.weights[q] * 0.5 * (b - a);
+    });
   }
+  // A burning front's rate is concentrated at the front (fem::PointRate).
+  for (const auto& g : grains_)
+    for (int k = 0; k < g->point_rate_count(); ++k) rate += g->point_rate(k, t).rate;
   return rate;
 }
 

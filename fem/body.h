@@ -29,6 +29,8 @@ struct PointMass {
 /// Mesh + per-segment sections and grains + point masses. Immutable once built.
 class Body {
  public:
+  /// One section and one grain per segment (a grain with concentrated rates, such as an
+  /// end-burner, must not be shared by two segments: its rate would count twice).
   Body(Mesh mesh, std::vector<Section> sections,
        std::vector<std::shared_ptr<const Grain>> grains, std::vector<PointMass> points);
 
@@ -46,15 +48,17 @@ class Body {
   /// Its time rate dm/dt inside element e.
   double line_mass_rate(int e, double x, double t) const;
   /// Total mass M(t), first moment S(t) = int m x dx + sum m_p x_p, and second moment
-  /// J(t) = int m x^2 dx + sum (m_p x_p^2 + I_p), by Gauss quadrature of the line mass.
+  /// J(t) = int m x^2 dx + sum (m_p x_p^2 + I_p), by Gauss quadrature of the line mass on
+  /// each piece of an element where the grain is smooth (Grain::next_breakpoint).
   struct MassMoments {
     double mass = 0.0;
     double first = 0.0;
     double second = 0.0;
   };
   MassMoments mass_moments(double t, int quadrature_points = 8) const;
-  /// Total mass rate dM/dt = int dm/dt dx (point masses are constant); minus the mass flow
-  /// the burning grain sends to the nozzle (4.1 at x = -L/2).
+  /// Total mass rate dM/dt = int dm/dt dx plus the grains' concentrated rates (a burning
+  /// front's), split as mass_moments (point masses are constant); minus the mass flow the
+  /// burning grain sends to the nozzle (4.1 at x = -L/2).
   double mass_rate(double t, int quadrature_points = 8) const;
   /// The time the last grain is exhausted.
   double burnout_time() const;

@@ -3,7 +3,50 @@
 #include <algorithm>
 #include <limits>
 
+#include "numerics/gauss_legendre.h"
+
 namespace vmbeam::fem {
+
+namespace {
+
+// int_a^b f(x) m_prop(x, t) dx, the rule on each smooth piece.
+template <class Weight>
+double weighted_mass(const Grain& grain, double a, double b, double t, int points, Weight&& f) {
+  const numerics::GaussRule& rule = numerics::gauss_legendre(points);
+  double sum = 0.0;
+  for_each_smooth_piece(grain, a, b, t, [&](double p, double q) {
+    sum += numerics::integrate([&](double x) { return f(x) * grain.mass(x, t); }, p, q, rule);
+  });
+  return sum;
+}
+
+}  // namespace
+
+double propellant_mass(const Grain& grain, double a, double b, double t, int points) {
+  return weighted_mass(grain, a, b, t, points, [](double) { return 1.0; });
+}
+
+double propellant_moment(const Grain& grain, double a, double b, double t, int points) {
+  return weighted_mass(grain, a, b, t, points, [](double x) { return x; });
+}
+
+double propellant_mass_rate(const Grain& grain, double a, double b, double t, int points) {
+  const numerics::GaussRule& rule = numerics::gauss_legendre(points);
+  double sum = 0.0;
+  for_each_smooth_piece(grain, a, b, t, [&](double p, double q) {
+    sum += numerics::integrate([&](double x) { return grain.rate(x, t); }, p, q, rule);
+  });
+  for (int k = 0; k < grain.point_rate_count(); ++k) sum += grain.point_rate(k, t).rate;
+  return sum;
+}
+
+double propellant_mass_min(const Grain& grain, double a, double b, double t) {
+  double m = std::min(grain.mass(a, t), grain.mass(b, t));
+  for_each_smooth_piece(grain, a, b, t, [&](double p, double q) {
+    m = std::min({m, grain.mass(q, t), grain.mass(0.5 * (p + q), t)});
+  });
+  return m;
+}
 
 UniformGrain::UniformGrain(double initial_mass, double burn_rate)
     : m0_(initial_mass), rate_(burn_rate) {}

@@ -2,9 +2,18 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 
 namespace vmbeam::fem {
+
+/// A concentrated part of the propellant's time rate: dm_prop/dt holds rate * delta(x - x_p).
+/// A burning front carries its rate so: the propellant at a point goes from present to gone
+/// in an instant as the front passes it (docs/grains.md, Sec. 3).
+struct PointRate {
+  double x = 0.0;     ///< body coordinate of the front
+  double rate = 0.0;  ///< mass per unit time (<= 0 while burning, 0 otherwise)
+};
 
 /// The one door through which time enters the material data (the case's EA, EI and mass
 /// stay constant; paper Sec. 1.3, 4.1: the propellant carries no stiffness).
@@ -13,14 +22,59 @@ class Grain {
   virtual ~Grain() = default;
   /// Propellant mass per unit length at body coordinate x and time t (>= 0).
   virtual double mass(double x, double t) const = 0;
-  /// Time rate d m_prop / dt at (x, t) (<= 0 while burning, 0 after burnout).
+  /// Time rate d m_prop / dt at (x, t) (<= 0 while burning, 0 after burnout), without the
+  /// concentrated rates of point_rate().
   virtual double rate(double x, double t) const = 0;
   /// Time at which the grain is exhausted everywhere.
   virtual double burnout_time() const = 0;
   /// True when m_prop does not depend on x (the paper's uniform burn, 4.2): the mass
   /// matrices are then a constant matrix scaled in time, refilled without quadrature.
   virtual bool uniform_in_x() const { return false; }
+  /// The first body coordinate after x (strictly) where m_prop(., t) or its rate is not
+  /// smooth (a jump at a burning front, a kink at a table's x entry), +infinity if none.
+  /// Integrals over x are split there, so that a Gauss rule on each piece integrates a
+  /// smooth function instead of a step (which would cost O(h) and a jump in M(t) each time
+  /// the front crosses a Gauss point).
+  virtual double next_breakpoint(double /*x*/, double /*t*/) const {
+    return std::numeric_limits<double>::infinity();
+  }
+  /// How many concentrated rates the grain has (a burning front has one). A grain with
+  /// concentrated rates belongs to one segment.
+  virtual int point_rate_count() const { return 0; }
+  /// The k-th concentrated rate at time t, 0 <= k < point_rate_count().
+  virtual PointRate point_rate(int /*k*/, double /*t*/) const { return {}; }
+  /// The first time at which m_prop is zero somewhere on the grain while the rest may still
+  /// burn: burnout_time() for a grain that burns out everywhere at once, earlier for a
+  /// grain burning out point by point (0 for an end-burner, whose propellant is gone
+  /// behind the front as soon as it moves). A segment without case mass has a vanishing
+  /// mass per length from this time on.
+  virtual double depletion_time() const { return burnout_time(); }
 };
+
+/// Calls piece(a_i, b_i) for the consecutive pieces of [a, b] between the grain's
+/// breakpoints at time t, so that m_prop(., t) and its rate are smooth on each piece.
+template <class Piece>
+void for_each_smooth_piece(const Grain& grain, double a, double b, double t, Piece&& piece) {
+  double x = a;
+  while (x < b) {
+    double next = grain.next_breakpoint(x, t);
+    if (!(next > x) || next > b) next = b;
+    piece(x, next);
+    x = next;
+  }
+}
+
+/// Propellant mass int_a^b m_prop(x, t) dx by Gauss quadrature with `points` per smooth
+/// piece (exact for a piecewise polynomial of degree < 2 points).
+double propellant_mass(const Grain& grain, double a, double b, double t, int points = 8);
+/// First moment int_a^b x m_prop(x, t) dx, the same way.
+double propellant_moment(const Grain& grain, double a, double b, double t, int points = 8);
+/// The propellant's time rate over [a, b]: int_a^b dm_prop/dt dx plus every concentrated
+/// rate of the grain (the grain is taken to belong to [a, b]); minus the gas it makes.
+double propellant_mass_rate(const Grain& grain, double a, double b, double t, int points = 8);
+/// The smallest m_prop(x, t) over [a, b], from the values at the ends and on each side of
+/// every breakpoint (exact for a grain linear in x between breakpoints).
+double propellant_mass_min(const Grain& grain, double a, double b, double t);
 
 /// Uniform burn of the paper (5.15): m_prop = m_prop0 - r t until the propellant is gone,
 /// then zero. The burn rate r is mass per unit length per unit time.

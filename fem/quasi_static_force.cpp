@@ -9,14 +9,18 @@ QuasiStaticAxialForce::QuasiStaticAxialForce(const Body& body, std::vector<doubl
     : body_(body), x_(std::move(x)), rule_(numerics::gauss_legendre(6)) {}
 
 template <class Density>
-double QuasiStaticAxialForce::aft_integral(Density&& density, std::span<double> out) const {
+double QuasiStaticAxialForce::aft_integral(double t, Density&& density, std::span<double> out) const {
   const Mesh& mesh = body_.mesh();
+  // The rule on each piece where the grain is smooth: m_aft(x) stays exact and continuous in
+  // t as a burning front moves through the element.
   auto between = [&](int e, double a, double b) {
     double m = 0.0;
-    for (int q = 0; q < rule_.size(); ++q) {
-      const double xq = a + 0.5 * (b - a) * (rule_.points[q] + 1.0);
-      m += density(e, xq) * rule_.weights[q] * 0.5 * (b - a);
-    }
+    for_each_smooth_piece(body_.element_grain(e), a, b, t, [&](double p, double q) {
+      for (int k = 0; k < rule_.size(); ++k) {
+        const double xq = p + 0.5 * (q - p) * (rule_.points[k] + 1.0);
+        m += density(e, xq) * rule_.weights[k] * 0.5 * (q - p);
+      }
+    });
     return m;
   };
   // March along x once: whole elements behind each point plus the part of its own.
@@ -36,7 +40,7 @@ double QuasiStaticAxialForce::aft_integral(Density&& density, std::span<double> 
 
 void QuasiStaticAxialForce::evaluate(double t, const EndForces& ends, std::span<double> P) const {
   if (x_.size() != P.size()) throw std::invalid_argument("quasi-static axial force: sizes differ");
-  double total = aft_integral([&](int e, double x) { return body_.line_mass(e, x, t); }, P);
+  double total = aft_integral(t, [&](int e, double x) { return body_.line_mass(e, x, t); }, P);
   for (const PointMass& p : body_.point_masses()) total += p.mass;
   const double acceleration = ends.thrust() / total;
   for (std::size_t k = 0; k < x_.size(); ++k) {
@@ -49,7 +53,17 @@ void QuasiStaticAxialForce::evaluate(double t, const EndForces& ends, std::span<
 
 void QuasiStaticAxialForce::mass_flow(double t, std::span<double> Mdot) const {
   if (x_.size() != Mdot.size()) throw std::invalid_argument("mass flow: sizes differ");
-  const double total = aft_integral([&](int e, double x) { return body_.line_mass_rate(e, x, t); }, Mdot);
+  double total = aft_integral(t, [&](int e, double x) { return body_.line_mass_rate(e, x, t); }, Mdot);
+  // A burning front's concentrated rate: its gas passes every point aft of it.
+  for (int s = 0; s < body_.segment_count(); ++s) {
+    const Grain& grain = body_.segment_grain(s);
+    for (int j = 0; j < grain.point_rate_count(); ++j) {
+      const PointRate pr = grain.point_rate(j, t);
+      total += pr.rate;
+      for (std::size_t k = 0; k < x_.size(); ++k)
+        if (pr.x < x_[k]) Mdot[k] += pr.rate;
+    }
+  }
   for (double& v : Mdot) v = -(total - v);
 }
 

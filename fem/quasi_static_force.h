@@ -22,15 +22,16 @@ class QuasiStaticAxialForce {
   /// P at the points at time t (see quasi_static_axial_force).
   void evaluate(double t, const EndForces& ends, std::span<double> P) const;
   /// The gas mass flow through each point, Mdot(x) = -int_x^{L/2} dm/dt dxi (paper 4.1,
-  /// the closed forward end at +L/2): what burns forward of x flows aft through it.
+  /// the closed forward end at +L/2): what burns forward of x flows aft through it, a
+  /// burning front's concentrated rate included.
   void mass_flow(double t, std::span<double> Mdot) const;
   const std::vector<double>& points() const { return x_; }
 
  private:
-  /// Fills out[k] = int_{-L/2}^{x_k} density(e, xi) dxi (line density only) and returns
-  /// the integral over the whole length.
+  /// Fills out[k] = int_{-L/2}^{x_k} density(e, xi) dxi (line density only, at time t, split
+  /// at the grains' breakpoints) and returns the integral over the whole length.
   template <class Density>
-  double aft_integral(Density&& density, std::span<double> out) const;
+  double aft_integral(double t, Density&& density, std::span<double> out) const;
 
   const Body& body_;
   std::vector<double> x_;

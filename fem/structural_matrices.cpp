@@ -81,7 +81,7 @@ void StructuralMatrices::precompute_fast_paths() {
   SparseMatrix U = assembler_.zero_matrix();
   for (int k = 0; k < body_.segment_count(); ++k) {
     Assembler::clear(U);
-    fill_line_mass([&](int e, double) { return mesh.elements[e].segment == k ? 1.0 : 0.0; }, false, U);
+    fill_line_mass(0.0, [&](int e, double) { return mesh.elements[e].segment == k ? 1.0 : 0.0; }, false, false, U);
     for (Eigen::Index i = 0; i < U.nonZeros(); ++i)
       if (U.valuePtr()[i] != 0.0) unit_mass_by_segment_[k].push_back({static_cast<int>(i), U.valuePtr()[i]});
   }
@@ -101,25 +101,65 @@ void StructuralMatrices::add_geometric_per_element(std::span<const double> P_e, 
     assembler_.add_scaled(static_cast<int>(e), &unit_geometric_[e * nd2], P_e[e], KG);
 }
 
-template <class LineMass>
-void StructuralMatrices::fill_line_mass(LineMass&& m_of, bool with_points, SparseMatrix& M) {
-  Assembler::clear(M);
+template <class Density>
+void StructuralMatrices::element_mass(int e, double t, Density&& density, bool split, double* m_q,
+                                      ElementMass& out) const {
   const Mesh& mesh = body_.mesh();
-  const int nq = tables_.points();
-  for (int e = 0; e < mesh.element_count(); ++e) {
-    const double h = mesh.element_length(e);
-    double m_total = 0.0;
+  const double x0 = mesh.x[mesh.elements[e].n0];
+  const double x1 = mesh.x[mesh.elements[e].n1];
+  const double h = x1 - x0;
+  const GaussRule& rule = tables_.rule();
+  const int nq = rule.size();
+  const Grain& grain = body_.element_grain(e);
+  out.total = 0.0;
+  if (!split || !(grain.next_breakpoint(x0, t) < x1)) {
+    // Smooth on the element: the density at the shared Gauss points and the reference tables.
     for (int q = 0; q < nq; ++q) {
-      mq_[q] = m_of(e, xq_[static_cast<std::size_t>(e) * nq + q]);
-      m_total += mq_[q] * tables_.rule().weights[q] * 0.5 * h;
+      m_q[q] = density(e, xq_[static_cast<std::size_t>(e) * nq + q]);
+      out.total += m_q[q] * rule.weights[q] * 0.5 * h;
     }
-    Mat2 bar = has_axial(field()) ? tables_.bar_mass(mq_.data(), h) : Mat2::Zero();
-    Mat4 beam = has_lateral(field()) ? tables_.beam_mass(mq_.data(), h) : Mat4::Zero();
-    if (scheme_ == MassScheme::lumped) {
-      bar = lump_bar(bar);
-      beam = lump_beam(beam, m_total);
+    out.bar = has_axial(field()) ? tables_.bar_mass(m_q, h) : Mat2::Zero();
+    out.beam = has_lateral(field()) ? tables_.beam_mass(m_q, h) : Mat4::Zero();
+    return;
+  }
+  // A breakpoint (a burning front, a table entry) inside the element: the rule on each smooth
+  // piece, with the shape functions at the mapped points, so the integral stays exact for a
+  // piecewise-polynomial density and continuous in t as the front moves.
+  out.bar.setZero();
+  out.beam.setZero();
+  for_each_smooth_piece(grain, x0, x1, t, [&](double a, double b) {
+    for (int q = 0; q < nq; ++q) {
+      const double x = a + 0.5 * (b - a) * (rule.points[q] + 1.0);
+      const double xi = 2.0 * (x - x0) / h - 1.0;
+      const double dm = density(e, x) * rule.weights[q] * 0.5 * (b - a);
+      out.total += dm;
+      if (has_axial(field())) {
+        const Vec2 n = bar_shape(xi);
+        out.bar.noalias() += dm * n * n.transpose();
+      }
+      if (has_lateral(field())) {
+        const Vec4 n = beam_shape(xi, h);
+        out.beam.noalias() += dm * n * n.transpose();
+      }
     }
-    assembler_.add(e, field_matrix(field(), bar, beam), M);
+  });
+}
+
+void StructuralMatrices::lump(ElementMass& m) const {
+  m.bar = lump_bar(m.bar);
+  // HRZ scales the consistent diagonal to the element's total; a rate (total < 0) is the
+  // negative of the lumped matrix of its magnitude, HRZ being homogeneous of degree one.
+  m.beam = m.total >= 0.0 ? lump_beam(m.beam, m.total) : Mat4(-lump_beam(-m.beam, -m.total));
+}
+
+template <class Density>
+void StructuralMatrices::fill_line_mass(double t, Density&& density, bool split, bool with_points, SparseMatrix& M) {
+  Assembler::clear(M);
+  ElementMass em;
+  for (int e = 0; e < body_.mesh().element_count(); ++e) {
+    element_mass(e, t, density, split, mq_.data(), em);
+    if (scheme_ == MassScheme::lumped) lump(em);
+    assembler_.add(e, field_matrix(field(), em.bar, em.beam), M);
   }
   if (with_points) add_point_masses(M);
 }
@@ -134,7 +174,7 @@ void StructuralMatrices::fill_mass(double t, SparseMatrix& M) {
     }
     return;
   }
-  fill_line_mass([&](int e, double x) { return body_.line_mass(e, x, t); }, true, M);
+  fill_line_mass(t, [&](int e, double x) { return body_.line_mass(e, x, t); }, true, true, M);
 }
 
 void StructuralMatrices::fill_mass_rate(double t, SparseMatrix& Mdot) {
@@ -147,7 +187,32 @@ void StructuralMatrices::fill_mass_rate(double t, SparseMatrix& Mdot) {
     }
     return;
   }
-  fill_line_mass([&](int e, double x) { return body_.line_mass_rate(e, x, t); }, false, Mdot);
+  fill_line_mass(t, [&](int e, double x) { return body_.line_mass_rate(e, x, t); }, true, false, Mdot);
+  add_point_rates(t, Mdot);
+}
+
+void StructuralMatrices::add_point_rates(double t, SparseMatrix& Mdot) const {
+  // A front's rate r delta(x - x_f) integrates against the shape functions to r N(x_f) N(x_f)^T.
+  const Mesh& mesh = body_.mesh();
+  for (int k = 0; k < body_.segment_count(); ++k) {
+    const Grain& grain = body_.segment_grain(k);
+    for (int j = 0; j < grain.point_rate_count(); ++j) {
+      const PointRate pr = grain.point_rate(j, t);
+      if (pr.rate == 0.0) continue;
+      const int e = mesh.locate(pr.x);
+      const double x0 = mesh.x[mesh.elements[e].n0];
+      const double h = mesh.element_length(e);
+      const double xi = std::clamp(2.0 * (pr.x - x0) / h - 1.0, -1.0, 1.0);
+      ElementMass em;
+      em.total = pr.rate;
+      const Vec2 nb = bar_shape(xi);
+      const Vec4 n = beam_shape(xi, h);
+      em.bar = has_axial(field()) ? Mat2(pr.rate * nb * nb.transpose()) : Mat2::Zero();
+      em.beam = has_lateral(field()) ? Mat4(pr.rate * n * n.transpose()) : Mat4::Zero();
+      if (scheme_ == MassScheme::lumped) lump(em);
+      assembler_.add(e, field_matrix(field(), em.bar, em.beam), Mdot);
+    }
+  }
 }
 
 void StructuralMatrices::add_point_masses(SparseMatrix& M) const {
@@ -203,21 +268,13 @@ std::vector<StructuralMatrices::ElementEigenBound> StructuralMatrices::element_e
         K.topLeftCorner(nd, nd), M.topLeftCorner(nd, nd), Eigen::EigenvaluesOnly);
     return es.eigenvalues().maxCoeff();
   };
+  ElementMass em;
   for (int e = 0; e < mesh.element_count(); ++e) {
     const double h = mesh.element_length(e);
-    double m_total = 0.0;
-    for (int q = 0; q < nq; ++q) {
-      m[q] = body_.line_mass(e, xq_[static_cast<std::size_t>(e) * nq + q], t);
-      m_total += m[q] * tables_.rule().weights[q] * 0.5 * h;
-    }
+    element_mass(e, t, [&](int el, double x) { return body_.line_mass(el, x, t); }, true, m.data(), em);
+    if (scheme_ == MassScheme::lumped) lump(em);
     const Section& sec = body_.element_section(e);
-    Mat2 bar = has_axial(field()) ? tables_.bar_mass(m.data(), h) : Mat2::Zero();
-    Mat4 beam = has_lateral(field()) ? tables_.beam_mass(m.data(), h) : Mat4::Zero();
-    if (scheme_ == MassScheme::lumped) {
-      bar = lump_bar(bar);
-      beam = lump_beam(beam, m_total);
-    }
-    const Mat6 Me = field_matrix(field(), bar, beam);
+    const Mat6 Me = field_matrix(field(), em.bar, em.beam);
     out[e].stiffness = lambda_max(
         field_matrix(field(), bar_stiffness(sec.EA(), h), beam_stiffness(sec.EI(), h)), Me);
     if (has_lateral(field())) {

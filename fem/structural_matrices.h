@@ -16,7 +16,8 @@ enum class MassScheme { consistent, lumped };
 
 /// Builds the constant elastic stiffness once and refills M(t) and K_G(P) in place on the
 /// shared pattern. m(x, t) and P(x) are sampled at the Gauss points of each element, so any
-/// grain shape and any axial force field are integrated to the rule's degree.
+/// grain shape and any axial force field are integrated to the rule's degree; an element
+/// that a grain breakpoint cuts (a burning front) is integrated piece by piece instead.
 class StructuralMatrices {
  public:
   StructuralMatrices(const Body& body, Field field, MassScheme scheme, int quadrature_points);
@@ -34,7 +35,8 @@ class StructuralMatrices {
   const SparseMatrix& stiffness() const { return K_; }
   /// Refills M with the mass at time t (line mass plus point masses).
   void fill_mass(double t, SparseMatrix& M);
-  /// Refills Mdot with dM/dt at time t (point masses are constant).
+  /// Refills Mdot with dM/dt at time t (point masses are constant), a burning front's
+  /// concentrated rate r delta(x - x_f) included as r N(x_f) N(x_f)^T.
   void fill_mass_rate(double t, SparseMatrix& Mdot);
   /// Refills K_G from the axial force at the Gauss points (quadrature_x() order); acts on
   /// the lateral dofs only. P > 0 is tension and stiffens.
@@ -64,9 +66,25 @@ class StructuralMatrices {
                                  std::span<const double> P_q) const;
 
  private:
-  template <class LineMass>
-  void fill_line_mass(LineMass&& m_of, bool with_points, SparseMatrix& M);
+  // Consistent bar and beam mass of one element for a line density (mass or its rate), and
+  // the element's integral of it.
+  struct ElementMass {
+    Mat2 bar;
+    Mat4 beam;
+    double total = 0.0;
+  };
+  // The element matrices of density(e, x) at time t: from the shared Gauss tables where the
+  // grain is smooth on the element (or split is false), else by the rule on each smooth
+  // piece (Grain::next_breakpoint). m_q is scratch of quadrature_points() values.
+  template <class Density>
+  void element_mass(int e, double t, Density&& density, bool split, double* m_q, ElementMass& out) const;
+  // Row-sum (bar) and HRZ (beam) lumping, for a mass or a (negative) mass rate.
+  void lump(ElementMass& m) const;
+  template <class Density>
+  void fill_line_mass(double t, Density&& density, bool split, bool with_points, SparseMatrix& M);
   void add_point_masses(SparseMatrix& M) const;
+  // Adds the grains' concentrated rates (burning fronts) to Mdot.
+  void add_point_rates(double t, SparseMatrix& Mdot) const;
   // Value-array entries (position, value) of one element matrix on the pattern.
   struct Entry {
     int pos;

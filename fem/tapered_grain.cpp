@@ -1,0 +1,61 @@
+#include "fem/tapered_grain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "numerics/parameter_error.h"
+
+namespace vmbeam::fem {
+
+TaperedGrain::TaperedGrain(double x_aft, double x_fwd, double mass_aft, double mass_fwd,
+                           double burnout_aft, double burnout_fwd)
+    : x_aft_(x_aft), x_fwd_(x_fwd), m_aft_(mass_aft), m_fwd_(mass_fwd), t_aft_(burnout_aft),
+      t_fwd_(burnout_fwd) {
+  if (!(x_fwd > x_aft)) throw numerics::ParameterError("x_fwd", x_fwd, "must lie forward of the aft end");
+  auto non_negative = [](const char* name, double v) {
+    if (!std::isfinite(v) || v < 0.0) throw numerics::ParameterError(name, v, "must be a finite mass per length >= 0");
+  };
+  auto positive = [](const char* name, double v) {
+    if (!std::isfinite(v) || !(v > 0.0)) throw numerics::ParameterError(name, v, "must be a finite time > 0");
+  };
+  non_negative("propellant_mass_aft", mass_aft);
+  non_negative("propellant_mass_fwd", mass_fwd);
+  positive("burnout_time_aft", burnout_aft);
+  positive("burnout_time_fwd", burnout_fwd);
+}
+
+double TaperedGrain::fraction(double x) const {
+  return std::clamp((x - x_aft_) / (x_fwd_ - x_aft_), 0.0, 1.0);
+}
+
+double TaperedGrain::mass(double x, double t) const {
+  const double s = fraction(x);
+  const double m0 = m_aft_ + (m_fwd_ - m_aft_) * s;
+  if (t <= 0.0) return m0;
+  const double tb = t_aft_ + (t_fwd_ - t_aft_) * s;
+  return t >= tb ? 0.0 : m0 * (1.0 - t / tb);
+}
+
+double TaperedGrain::rate(double x, double t) const {
+  const double s = fraction(x);
+  const double tb = t_aft_ + (t_fwd_ - t_aft_) * s;
+  if (t < 0.0 || t >= tb) return 0.0;
+  return -(m_aft_ + (m_fwd_ - m_aft_) * s) / tb;
+}
+
+double TaperedGrain::burnout_time() const { return std::max(t_aft_, t_fwd_); }
+
+double TaperedGrain::depletion_time() const {
+  return std::min(m_aft_, m_fwd_) == 0.0 ? 0.0 : std::min(t_aft_, t_fwd_);
+}
+
+double TaperedGrain::next_breakpoint(double x, double t) const {
+  constexpr double none = std::numeric_limits<double>::infinity();
+  if (t_aft_ == t_fwd_) return none;
+  // The point that burns out at t: t_b(x_b) = t.
+  const double xb = x_aft_ + (x_fwd_ - x_aft_) * (t - t_aft_) / (t_fwd_ - t_aft_);
+  return (xb > x && xb > x_aft_ && xb < x_fwd_) ? xb : none;
+}
+
+}  // namespace vmbeam::fem
