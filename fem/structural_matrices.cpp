@@ -147,9 +147,7 @@ void StructuralMatrices::element_mass(int e, double t, Density&& density, bool s
 
 void StructuralMatrices::lump(ElementMass& m) const {
   m.bar = lump_bar(m.bar);
-  // HRZ scales the consistent diagonal to the element's total; a rate (total < 0) is the
-  // negative of the lumped matrix of its magnitude, HRZ being homogeneous of degree one.
-  m.beam = m.total >= 0.0 ? lump_beam(m.beam, m.total) : Mat4(-lump_beam(-m.beam, -m.total));
+  m.beam = lump_beam(m.beam, m.total);
 }
 
 template <class Density>
@@ -187,32 +185,71 @@ void StructuralMatrices::fill_mass_rate(double t, SparseMatrix& Mdot) {
     }
     return;
   }
-  fill_line_mass(t, [&](int e, double x) { return body_.line_mass_rate(e, x, t); }, true, false, Mdot);
-  add_point_rates(t, Mdot);
+  auto rate = [&](int e, double x) { return body_.line_mass_rate(e, x, t); };
+  if (scheme_ == MassScheme::consistent) {
+    fill_line_mass(t, rate, true, false, Mdot);
+    for (int e = 0; e < body_.mesh().element_count(); ++e) {
+      ElementMass em;
+      if (add_point_rates(e, t, em)) assembler_.add(e, field_matrix(field(), em.bar, em.beam), Mdot);
+    }
+    return;
+  }
+  // Lumped: the derivative of the lumped M_e(t), whose HRZ scale changes with time when m is
+  // not uniform in the element, so both M_e and dM_e/dt are needed.
+  Assembler::clear(Mdot);
+  std::vector<double>& m_q = mq_;
+  ElementMass em, er;
+  for (int e = 0; e < body_.mesh().element_count(); ++e) {
+    element_mass(e, t, [&](int el, double x) { return body_.line_mass(el, x, t); }, true, m_q.data(), em);
+    element_mass(e, t, rate, true, m_q.data(), er);
+    ElementMass point;
+    if (add_point_rates(e, t, point)) {
+      er.bar += point.bar;
+      er.beam += point.beam;
+      er.total += point.total;
+    }
+    er.bar = lump_bar(er.bar);
+    const Vec4 d = em.beam.diagonal(), dd = er.beam.diagonal();
+    const double trans = d(0) + d(2), trans_rate = dd(0) + dd(2);
+    Mat4 beam = Mat4::Zero();
+    if (trans > 0.0) {
+      // HRZ: (total / trans) diag(M_e); its derivative by the quotient rule.
+      const double s = em.total / trans;
+      const double s_rate = er.total / trans - em.total * trans_rate / (trans * trans);
+      beam.diagonal() = s * dd + s_rate * d;
+    }
+    assembler_.add(e, field_matrix(field(), er.bar, beam), Mdot);
+  }
 }
 
-void StructuralMatrices::add_point_rates(double t, SparseMatrix& Mdot) const {
-  // A front's rate r delta(x - x_f) integrates against the shape functions to r N(x_f) N(x_f)^T.
+bool StructuralMatrices::add_point_rates(int e, double t, ElementMass& out) const {
+  // A front's rate r delta(x - x_f) integrates against the shape functions to r N(x_f) N(x_f)^T,
+  // in the element that holds x_f (Mesh::locate: at a node, the one forward of it; the nodal
+  // shape functions make the assembled result the same either way).
   const Mesh& mesh = body_.mesh();
-  for (int k = 0; k < body_.segment_count(); ++k) {
-    const Grain& grain = body_.segment_grain(k);
-    for (int j = 0; j < grain.point_rate_count(); ++j) {
-      const PointRate pr = grain.point_rate(j, t);
-      if (pr.rate == 0.0) continue;
-      const int e = mesh.locate(pr.x);
-      const double x0 = mesh.x[mesh.elements[e].n0];
-      const double h = mesh.element_length(e);
-      const double xi = std::clamp(2.0 * (pr.x - x0) / h - 1.0, -1.0, 1.0);
-      ElementMass em;
-      em.total = pr.rate;
-      const Vec2 nb = bar_shape(xi);
-      const Vec4 n = beam_shape(xi, h);
-      em.bar = has_axial(field()) ? Mat2(pr.rate * nb * nb.transpose()) : Mat2::Zero();
-      em.beam = has_lateral(field()) ? Mat4(pr.rate * n * n.transpose()) : Mat4::Zero();
-      if (scheme_ == MassScheme::lumped) lump(em);
-      assembler_.add(e, field_matrix(field(), em.bar, em.beam), Mdot);
+  const Grain& grain = body_.element_grain(e);
+  bool any = false;
+  out.bar.setZero();
+  out.beam.setZero();
+  out.total = 0.0;
+  const double x0 = mesh.x[mesh.elements[e].n0];
+  const double h = mesh.element_length(e);
+  for (int j = 0; j < grain.point_rate_count(); ++j) {
+    const PointRate pr = grain.point_rate(j, t);
+    if (pr.rate == 0.0 || pr.x < x0 || pr.x > x0 + h || mesh.locate(pr.x) != e) continue;
+    const double xi = std::clamp(2.0 * (pr.x - x0) / h - 1.0, -1.0, 1.0);
+    if (has_axial(field())) {
+      const Vec2 n = bar_shape(xi);
+      out.bar.noalias() += pr.rate * n * n.transpose();
     }
+    if (has_lateral(field())) {
+      const Vec4 n = beam_shape(xi, h);
+      out.beam.noalias() += pr.rate * n * n.transpose();
+    }
+    out.total += pr.rate;
+    any = true;
   }
+  return any;
 }
 
 void StructuralMatrices::add_point_masses(SparseMatrix& M) const {

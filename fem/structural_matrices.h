@@ -36,7 +36,8 @@ class StructuralMatrices {
   /// Refills M with the mass at time t (line mass plus point masses).
   void fill_mass(double t, SparseMatrix& M);
   /// Refills Mdot with dM/dt at time t (point masses are constant), a burning front's
-  /// concentrated rate r delta(x - x_f) included as r N(x_f) N(x_f)^T.
+  /// concentrated rate r delta(x - x_f) included as r N(x_f) N(x_f)^T; for lumped mass, the
+  /// time derivative of the lumped M(t).
   void fill_mass_rate(double t, SparseMatrix& Mdot);
   /// Refills K_G from the axial force at the Gauss points (quadrature_x() order); acts on
   /// the lateral dofs only. P > 0 is tension and stiffens.
@@ -78,13 +79,14 @@ class StructuralMatrices {
   // piece (Grain::next_breakpoint). m_q is scratch of quadrature_points() values.
   template <class Density>
   void element_mass(int e, double t, Density&& density, bool split, double* m_q, ElementMass& out) const;
-  // Row-sum (bar) and HRZ (beam) lumping, for a mass or a (negative) mass rate.
+  // Row-sum (bar) and HRZ (beam) lumping of an element mass.
   void lump(ElementMass& m) const;
   template <class Density>
   void fill_line_mass(double t, Density&& density, bool split, bool with_points, SparseMatrix& M);
   void add_point_masses(SparseMatrix& M) const;
-  // Adds the grains' concentrated rates (burning fronts) to Mdot.
-  void add_point_rates(double t, SparseMatrix& Mdot) const;
+  // The consistent matrices of the concentrated rates (burning fronts) in element e at time
+  // t; false when there are none.
+  bool add_point_rates(int e, double t, ElementMass& out) const;
   // Value-array entries (position, value) of one element matrix on the pattern.
   struct Entry {
     int pos;

@@ -4,3 +4,8 @@ vmbeam_add_test(fem_unit_tests LABEL unit
 vmbeam_add_test(fem_verification_tests LABEL verification
   SOURCES test_frequencies.cpp
   LIBS vmbeam_fem)
+
+# The table, tapered and end-burner grains against hand integration and closed forms.
+vmbeam_add_test(fem_grain_tests LABEL verification
+  SOURCES test_grain_kinds.cpp
+  LIBS vmbeam_fem)
