@@ -93,7 +93,7 @@ std::vector<std::vector<double>> read_rows(DeckReader& r, const std::string& key
       // DeckReader names an array element by its dotted path; the deck writes mass[i][j].
       std::string k = e.key();
       if (k.rfind(dotted, 0) == 0) k = named + k.substr(dotted.size());
-      throw InputError(k, e.value(), e.reason() == "must be an array of numbers" ? "must be a row: an array of numbers" : e.reason());
+      throw InputError(k, e.value(), e.reason() == "must be an array of numbers" ? "must be a row of numbers, one mass per length per entry of " + key.substr(0, key.size() - 4) + "x" : e.reason());
     }
   }
   return rows;
@@ -265,8 +265,8 @@ void Deck::check_mass_positive_until(double t, const std::string& key) const {
       if (t >= tv) {
         throw InputError(key, format_value(t),
                          "the mass per length of segment " + std::to_string(k) + " vanishes at t = " + format_value(tv) +
-                             " (the " + std::string(option_name(s.grain.kind)) + " grain " + s.grain.key +
-                             " burns out there first, with no case mass); end before it or give a case mass");
+                             " (where the " + std::string(option_name(s.grain.kind)) + " grain [" + s.grain.key +
+                             "] first burns out, with no case mass); end before it or give a case mass");
       }
       continue;
     }
@@ -361,8 +361,8 @@ Deck parse_deck(toml::table root, const std::vector<std::string>& overrides,
       const GrainSpec& g = d.segments[k].grain;
       if (g.burn_rate > 0.0 || !g.uniform()) {
         throw InputError("flow.mass_flow.shape", "\"" + d.flow.mass_flow_shape + "\"",
-                         "a mass-flow history and a grain " +
-                             (g.uniform() ? std::string("burn rate") : g.key + ".kind = \"" + std::string(option_name(g.kind)) + "\"") +
+                         "a mass-flow history and " +
+                             (g.uniform() ? std::string("a grain burn rate") : g.key + ".kind = \"" + std::string(option_name(g.kind)) + "\"") +
                              " (segment " + std::to_string(k) + ") are two sources of the burn; give one");
       }
     }

@@ -9,3 +9,10 @@ vmbeam_add_test(fem_verification_tests LABEL verification
 vmbeam_add_test(fem_grain_tests LABEL verification
   SOURCES test_grain_kinds.cpp
   LIBS vmbeam_fem)
+
+# Counts malloc calls inside time steps with non-uniform grains (malloc interposed in this
+# executable only, as tests/dynamics/integrators does).
+vmbeam_add_test(fem_grain_allocation_tests LABEL unit
+  SOURCES test_grain_no_allocation.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_malloc.cpp
+  LIBS vmbeam_dynamics)
+set_target_properties(fem_grain_allocation_tests PROPERTIES ENABLE_EXPORTS ON)
