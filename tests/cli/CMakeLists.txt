@@ -20,3 +20,9 @@ add_dependencies(test_cli_output vmbeam)
 vmbeam_add_test(test_validation_paper LABEL validation SOURCES test_validation_paper.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_validation_paper PRIVATE VMBEAM_EXE="$<TARGET_FILE:vmbeam>")
 add_dependencies(test_validation_paper vmbeam)
+
+# The end-burner's front crossing elements: M(t) exact and the elongation's observed order that
+# of a uniform grain (the program on generated decks, against its own fine-mesh reference).
+vmbeam_add_test(test_cli_end_burner_order LABEL verification SOURCES test_cli_end_burner_order.cpp)
+target_compile_definitions(test_cli_end_burner_order PRIVATE VMBEAM_EXE="$<TARGET_FILE:vmbeam>")
+add_dependencies(test_cli_end_burner_order vmbeam)
