@@ -236,6 +236,10 @@ double GrainSpec::burnout_time() const {
   return burn_rate > 0.0 ? propellant_mass / burn_rate : std::numeric_limits<double>::infinity();
 }
 
+std::string Deck::elements_key(std::size_t k) const {
+  return short_form ? "mesh.elements" : "segment." + std::to_string(k) + ".elements";
+}
+
 double Deck::length() const {
   double L = 0.0;
   for (const auto& s : segments) L += s.length;

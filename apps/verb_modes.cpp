@@ -1,9 +1,12 @@
 // `vmbeam modes`: frozen-time frequencies of the axial and lateral fields.
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "apps/deck_modes.h"
 #include "apps/input_error.h"
 #include "apps/model_builder.h"
 #include "apps/summary_json.h"
@@ -21,10 +24,9 @@ int verb_modes(const Deck& deck, const VerbOptions& opt) {
   if (count > body.mesh().node_count() - 2) {
     throw InputError(opt.count > 0 ? "--count" : "modes.count", std::to_string(count),
                      "more flexible modes than the mesh carries (" + std::to_string(body.mesh().node_count() - 2) +
-                         " axial at most); refine mesh.elements");
+                         " axial at most); refine " + deck.elements_key(0));
   }
-  const auto modes = dyn::frozen_modes(body, mass_scheme(deck), deck.mesh.quadrature_points, t,
-                                       end_forces(deck, t), prestress_model(deck, t), count);
+  const dyn::FrozenModes modes = deck_frozen_modes(deck, body, t, count);
   const nlohmann::json j = modes_json(modes);
   if (opt.json) {
     fmt::print("{}\n", j.dump());
@@ -32,21 +34,24 @@ int verb_modes(const Deck& deck, const VerbOptions& opt) {
   }
   fmt::print("Frozen-time modes at t = {:g} ({} elements, {} mass)\n", t,
              body.mesh().element_count(), deck.mesh.mass);
-  auto table = [](const char* title, const fem::ModalResult& r) {
-    fmt::print("\n{}\n  {:>4} {:>16} {:>14}\n", title, "mode", "rad/time", "Hz");
+  auto rel = [](const fem::Mode& m) { return m.eigenvalue == 0.0 ? 0.0 : 0.5 * m.eigenvalue_error / std::abs(m.eigenvalue); };
+  auto table = [&](const char* title, const fem::ModalResult& r) {
+    fmt::print("\n{}\n  {:>4} {:>16} {:>14} {:>12}\n", title, "mode", "rad/time", "Hz", "rel. error");
     for (std::size_t k = 0; k < r.flexible.size(); ++k)
-      fmt::print("  {:>4} {:>16.6f} {:>14.6f}\n", k + 1, r.flexible[k].omega,
-                 r.flexible[k].omega / (2 * std::numbers::pi));
+      fmt::print("  {:>4} {:>16.6f} {:>14.6f} {:>12.1e}\n", k + 1, r.flexible[k].omega,
+                 r.flexible[k].omega / (2 * std::numbers::pi), rel(r.flexible[k]));
     for (const auto& m : r.rigid)
-      fmt::print("  rigid {:>14.6f} {:>14.6f}   ({} rigid content {:.4f})\n", m.omega,
-                 m.omega / (2 * std::numbers::pi), m.field, m.rigid_content);
+      fmt::print("  rigid {:>14.6f} {:>14.6f} {:>12.1e}   ({} rigid content {:.4f})\n", m.omega,
+                 m.omega / (2 * std::numbers::pi), rel(m), m.field, m.rigid_content);
   };
   table("Axial", modes.axial);
   table("Lateral, unstressed", modes.lateral_unstressed);
   table("Lateral, prestressed by the quasi-static axial force", modes.lateral);
   fmt::print("\nUnder the axis-fixed prestress the rigid rotation is no longer a zero-frequency mode:\n"
              "its frequency above is the stiffness of int P dx acting on a rigid turn, not a flexible mode.\n"
-             "Frequencies are those of the full basis (rigid modes included).\n");
+             "Frequencies are those of the full basis (rigid modes included). \"rel. error\" is the estimated\n"
+             "round-off of each frequency against the exact eigenvalue of the element model (not the\n"
+             "discretization error); a translation, and the rotation without prestress, are exact zeros.\n");
   return 0;
 }
 
