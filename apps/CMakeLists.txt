@@ -13,6 +13,9 @@ add_library(vmbeam_app
   verb_check.cpp
   verb_modes.cpp
   verb_run.cpp
+  output_sinks.cpp
+  vtk_writer.cpp
+  mode_shapes_output.cpp
   transient_setup.cpp
   field_sampling.cpp
   checked_file.cpp

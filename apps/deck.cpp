@@ -424,6 +424,12 @@ Deck parse_deck(toml::table root, const std::vector<std::string>& overrides,
   d.output.every = count_at_least(r, "output.every", 1, 1);
   d.output.shape_times = r.numbers("output.shape_times").value_or(std::vector<double>{});
   for (double t : d.output.shape_times) non_negative("output.shape_times", t);
+  d.output.vtk = r.boolean("output.vtk").value_or(false);
+  d.output.vtk_every = count_at_least(r, "output.vtk_every", 0, 0);
+  if (d.output.vtk_every > 0 && !d.output.vtk) {
+    throw InputError("output.vtk_every", std::to_string(d.output.vtk_every), "needs output.vtk = true");
+  }
+  d.output.frame = choice(r, "output.frame", OutputFrame::mean_axes);
 
   d.initial.lateral_mode = count_at_least(r, "initial.lateral_mode", 0, 0);
   d.initial.lateral_amplitude = r.number("initial.lateral_amplitude").value_or(0.0);

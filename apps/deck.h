@@ -126,6 +126,9 @@ struct SolverSpec {
 struct OutputSpec {
   int every = 1;
   std::vector<double> shape_times;
+  bool vtk = false;    ///< write the ParaView series fields.pvd
+  int vtk_every = 0;   ///< a .vtu every k-th output as well as at the shape times (0: shapes only)
+  OutputFrame frame = OutputFrame::mean_axes;
 };
 
 struct InitialSpec {

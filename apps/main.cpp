@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
     sub->add_flag("--json", opt.json, "print the summary as one JSON object on stdout");
   };
   auto add_out = [&](CLI::App* sub) {
-    sub->add_option("-o,--out", raw.out, "output folder (default ./out)");
+    return sub->add_option("-o,--out", raw.out, "output folder (default ./out)");
   };
   auto* check = app.add_subcommand("check", "validate a deck and print derived quantities");
   add_common(check);
@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
   add_common(modes);
   auto* time = modes->add_option("--time", raw.time, "frozen time (default modes.time)");
   auto* count = modes->add_option("--count", raw.count, "flexible modes per field (default modes.count)");
+  auto* modes_out = modes->add_option("-o,--out", raw.out, "write the mode shapes into this folder");
   auto* run = app.add_subcommand("run", "the FE transient");
   add_common(run);
   add_out(run);
@@ -105,7 +106,7 @@ int main(int argc, char** argv) {
     // Every option is checked before the deck is read, and the output path before any work.
     if (*time) opt.time = parse_time(raw.time);
     if (*count) opt.count = parse_count(raw.count);
-    if (run->parsed() || series->parsed() || compare->parsed()) opt.out.emplace(raw.out);
+    if (run->parsed() || series->parsed() || compare->parsed() || *modes_out) opt.out.emplace(raw.out);
     const Deck deck = load_deck(raw.deck, raw.sets);
     if (check->parsed()) return verb_check(deck, opt);
     if (modes->parsed()) return verb_modes(deck, opt);

@@ -27,6 +27,12 @@ enum class PressureTension {
   effective,  ///< the effective tension P - p A_F (Paidoussis 1998, 4.13-4.17)
 };
 
+/// output.frame: the frame the output fields are measured in (README "Output frames").
+enum class OutputFrame {
+  mean_axes,   ///< elastic displacements from the mean axes (paper Sec. III), rigid modes out
+  case_frame,  ///< from the case's undeformed position in the frame that moves with X
+};
+
 /// Each option's enum values and their deck names, in the order the messages list them.
 template <class E>
 struct OptionNames;
@@ -45,6 +51,11 @@ template <>
 struct OptionNames<PressureTension> {
   static constexpr std::array<std::pair<PressureTension, std::string_view>, 2> table{
       {{PressureTension::wall, "wall"}, {PressureTension::effective, "effective"}}};
+};
+template <>
+struct OptionNames<OutputFrame> {
+  static constexpr std::array<std::pair<OutputFrame, std::string_view>, 2> table{
+      {{OutputFrame::mean_axes, "mean-axes"}, {OutputFrame::case_frame, "case"}}};
 };
 template <>
 struct OptionNames<dyn::Method> {

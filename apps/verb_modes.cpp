@@ -1,4 +1,4 @@
-// `vmbeam modes`: frozen-time frequencies of the axial and lateral fields.
+// `vmbeam modes`: frozen-time frequencies of the axial and lateral fields, and with -o their shapes.
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -8,7 +8,9 @@
 
 #include "apps/deck_modes.h"
 #include "apps/input_error.h"
+#include "apps/mode_shapes_output.h"
 #include "apps/model_builder.h"
+#include "apps/output_folder.h"
 #include "apps/summary_json.h"
 #include "apps/verbs.h"
 #include "dynamics/frozen_modes.h"
@@ -28,6 +30,12 @@ int verb_modes(const Deck& deck, const VerbOptions& opt) {
   }
   const dyn::FrozenModes modes = deck_frozen_modes(deck, body, t, count);
   const nlohmann::json j = modes_json(modes);
+  if (opt.out) {
+    OutputFolder folder(*opt.out);
+    write_mode_shapes(folder, body.mesh(), modes);
+    folder.write_json("modes.json", j);
+    folder.commit();
+  }
   if (opt.json) {
     fmt::print("{}\n", j.dump());
     return 0;
@@ -52,6 +60,7 @@ int verb_modes(const Deck& deck, const VerbOptions& opt) {
              "Frequencies are those of the full basis (rigid modes included). \"rel. error\" is the estimated\n"
              "round-off of each frequency against the exact eigenvalue of the element model (not the\n"
              "discretization error); a translation, and the rotation without prestress, are exact zeros.\n");
+  if (opt.out) fmt::print("\nWrote {}/modes.json, axial_modes.csv, lateral_modes.csv and modes.pvd with its .vtu files\n", opt.out->given());
   return 0;
 }
 

@@ -1,16 +1,16 @@
-// `vmbeam run`: the FE transient, written to history.csv, shapes.csv and summary.json.
+// `vmbeam run`: the FE transient, written through the deck's output sinks and summary.json.
 #include <fmt/core.h>
 
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "apps/checked_file.h"
 #include "apps/field_sampling.h"
 #include "apps/input_error.h"
 #include "apps/interrupt.h"
 #include "apps/model_builder.h"
 #include "apps/output_folder.h"
+#include "apps/output_sinks.h"
 #include "apps/progress_bar.h"
 #include "apps/transient_setup.h"
 #include "apps/verbs.h"
@@ -23,21 +23,16 @@ int verb_run(const Deck& deck, const VerbOptions& opt) {
   // that the loops below poll, so the folder is always removed.
   const InterruptGuard interrupts;
   OutputFolder folder(opt.output());
-  CheckedFile history = folder.create("history.csv");
-  CheckedFile shapes = folder.create("shapes.csv");
-  history.precision(12);
-  shapes.precision(12);
-  history.write(history_header() + "\n");
-  shapes.write("t,x,u,y,P\n");
+  const auto sinks = transient_sinks(deck, folder, setup.body());
   ProgressBar bar(deck.solver.t_end, !opt.json);
   ElongationTracker tracker(setup.static_elongation());
 
   const auto start = std::chrono::steady_clock::now();
-  const auto output = [&](const dyn::TransientView& v) {
-    const HistoryRow row = sample_history(v);
-    history.write([&](std::ostream& os) { write_history_row(os, row); });
-    tracker.add(row.t, row.elongation);
-    if (v.shape) shapes.write([&](std::ostream& os) { write_shape(os, v); });
+  const auto output = [&](const dyn::TransientView& raw) {
+    const dyn::TransientView v = framed_view(raw, deck.output.frame);
+    for (const auto& sink : sinks) sink->observe(v);
+    // The elongation is the same in either frame (a rigid translation cancels).
+    tracker.add(v.t, (*v.u)[v.u->size() - 1] - (*v.u)[0]);
     bar.update(v.t);
   };
   dyn::TransientStats stats;
@@ -53,8 +48,7 @@ int verb_run(const Deck& deck, const VerbOptions& opt) {
   nlohmann::json j = setup.summary(stats);
   j["wall_time_s"] = wall;
   j["elongation"] = tracker.json();
-  history.close();
-  shapes.close();
+  for (const auto& sink : sinks) sink->close();
   folder.write_json("summary.json", j);
   interrupts.throw_if_requested();
   folder.commit();
@@ -68,7 +62,7 @@ int verb_run(const Deck& deck, const VerbOptions& opt) {
                j["elongation"]["min"].get<double>(), j["elongation"]["max"].get<double>(),
                setup.static_elongation());
     print_periods(j["elongation"]);
-    fmt::print("  wrote {}/history.csv, shapes.csv, summary.json\n", folder.path());
+    fmt::print("  wrote {}/{} and summary.json\n", folder.path(), file_list(sinks));
   }
   return 0;
 }

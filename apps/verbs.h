@@ -14,7 +14,7 @@ struct VerbOptions {
   bool json = false;      ///< print the summary as one JSON object on stdout
   double time = -1.0;     ///< modes: frozen time, finite and >= 0 (< 0: the deck's modes.time)
   int count = -1;         ///< modes: flexible modes wanted, >= 1 (< 0: the deck's modes.count)
-  std::optional<OutputTarget> out;  ///< run, series, compare: the checked -o folder
+  std::optional<OutputTarget> out;  ///< run, series, compare (and modes with -o): the checked -o folder
   /// The output folder of a verb that writes one.
   const OutputTarget& output() const {
     if (!out) throw std::logic_error("this verb has no output folder");

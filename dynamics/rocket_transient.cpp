@@ -79,6 +79,8 @@ TransientStats run_transient(AxialSystem& axial, LateralSystem& lateral, const E
     view.u = &u_el;
     view.y = &y_el;
     view.P = &P;
+    view.u_case = &ia->u();
+    view.y_case = &il->u();
     view.energy = quadratic(axial.stiffness(), u_el, sa) + quadratic(axial.mass(), v_el, sa) +
                   quadratic(lateral.stiffness(), y_el, sl) + quadratic(lateral.mass(), w_el, sl);
     if (!std::isfinite(view.energy) || view.energy > opt.divergence_factor * energy_scale) {

@@ -61,6 +61,11 @@ struct TransientView {
   const Eigen::VectorXd* y = nullptr;  ///< elastic lateral dofs (y, theta per node)
   const std::vector<double>* P = nullptr;  ///< axial force EA u_x per element
   double energy = 0.0;  ///< strain + kinetic energy of both fields in body axes
+  /// The axial and lateral solutions before their rigid modes are taken out: displacements
+  /// from the case's undeformed position in the frame that moves with X (the rigid-rotation
+  /// pseudo-mode shows here, not in u and y).
+  const Eigen::VectorXd* u_case = nullptr;
+  const Eigen::VectorXd* y_case = nullptr;
 };
 
 /// A diverging solution (NaN or an energy blow-up): the run stops with this message.

@@ -1,0 +1,116 @@
+#include "apps/output_sinks.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+
+#include "apps/field_sampling.h"
+#include "apps/model_builder.h"
+
+namespace vmbeam::app {
+
+HistorySink::HistorySink(const OutputFolder& folder) : file_(folder.create("history.csv")) {
+  file_.precision(12);
+  file_.write(history_header() + "\n");
+}
+
+void HistorySink::observe(const dyn::TransientView& v) {
+  const HistoryRow row = sample_history(v);
+  file_.write([&](std::ostream& os) { write_history_row(os, row); });
+}
+
+ShapesSink::ShapesSink(const OutputFolder& folder) : file_(folder.create("shapes.csv")) {
+  file_.precision(12);
+  file_.write("t,x,u,y,P\n");
+}
+
+void ShapesSink::observe(const dyn::TransientView& v) {
+  if (v.shape) file_.write([&](std::ostream& os) { write_shape(os, v); });
+}
+
+VtkSink::VtkSink(const OutputFolder& folder, const fem::Body& body, const fluid::GasProperties& gas, int every)
+    : folder_(folder),
+      body_(body),
+      gas_(gas),
+      every_(every),
+      flow_(body, body.mesh().x),
+      x_(body.mesh().x.size()),
+      y_(x_.size()),
+      u_(x_.size()),
+      deflection_(x_.size()),
+      slope_(x_.size()),
+      P_(x_.size()),
+      m_(x_.size()),
+      p_(x_.size()),
+      v_gas_(x_.size()),
+      mdot_(x_.size()) {}
+
+void VtkSink::observe(const dyn::TransientView& v) {
+  const long k = outputs_++;
+  if (!v.shape && !(every_ > 0 && k % every_ == 0)) return;
+  const fem::Mesh& mesh = body_.mesh();
+  const int n = mesh.node_count(), ne = mesh.element_count();
+  const double p = v.loads->ends.p;
+  const double rho = fluid::density(gas_, p);
+  flow_.mass_flow(v.t, mdot_);
+  for (int i = 0; i < n; ++i) {
+    const int left = std::max(i - 1, 0), right = std::min(i, ne - 1);
+    const double xi = mesh.x[i];
+    u_[i] = (*v.u)[i];
+    deflection_[i] = (*v.y)[2 * i];
+    slope_[i] = (*v.y)[2 * i + 1];
+    x_[i] = xi + u_[i];
+    y_[i] = deflection_[i];
+    P_[i] = 0.5 * ((*v.P)[left] + (*v.P)[right]);
+    // m(x, t) may jump at a segment boundary or a burning front: the mean of both sides.
+    m_[i] = 0.5 * (body_.line_mass(left, xi, v.t) + body_.line_mass(right, xi, v.t));
+    p_[i] = p;
+    // The gas runs aft (-x) at Mdot / (rho A_F) (4.4); no gas, no velocity.
+    v_gas_[i] = rho > 0.0 && v.loads->flow_area > 0.0 ? -mdot_[i] / (rho * v.loads->flow_area) : 0.0;
+  }
+  const PointArray arrays[] = {{"u", u_},         {"y", deflection_}, {"theta", slope_},  {"P", P_},
+                               {"m", m_},         {"pressure", p_},   {"gas_velocity", v_gas_}};
+  const std::string name = fmt::format("fields_{:06d}.vtu", pvd_.size());
+  CheckedFile file = folder_.create(name);
+  write_vtu_line(file, x_, y_, arrays);
+  file.close();
+  pvd_.add(v.t, name);
+}
+
+void VtkSink::close() {
+  CheckedFile file = folder_.create("fields.pvd");
+  pvd_.write(file);
+  file.close();
+}
+
+std::string VtkSink::files() const { return fmt::format("fields.pvd ({} .vtu files)", pvd_.size()); }
+
+std::vector<std::unique_ptr<OutputSink>> transient_sinks(const Deck& deck, const OutputFolder& folder,
+                                                         const fem::Body& body) {
+  std::vector<std::unique_ptr<OutputSink>> sinks;
+  sinks.push_back(std::make_unique<HistorySink>(folder));
+  sinks.push_back(std::make_unique<ShapesSink>(folder));
+  if (deck.output.vtk) {
+    sinks.push_back(std::make_unique<VtkSink>(folder, body, flow_model(deck).gas, deck.output.vtk_every));
+  }
+  return sinks;
+}
+
+dyn::TransientView framed_view(const dyn::TransientView& v, OutputFrame frame) {
+  if (frame == OutputFrame::mean_axes) return v;
+  dyn::TransientView c = v;
+  c.u = v.u_case;
+  c.y = v.y_case;
+  return c;
+}
+
+std::string file_list(const std::vector<std::unique_ptr<OutputSink>>& sinks) {
+  std::string s;
+  for (std::size_t i = 0; i < sinks.size(); ++i) {
+    if (i > 0) s += i + 1 == sinks.size() ? " and " : ", ";
+    s += sinks[i]->files();
+  }
+  return s;
+}
+
+}  // namespace vmbeam::app

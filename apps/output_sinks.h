@@ -1,0 +1,89 @@
+// The transient's output files as a list of sinks, each fed by the observer at every output time.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "apps/checked_file.h"
+#include "apps/deck.h"
+#include "apps/output_folder.h"
+#include "apps/vtk_writer.h"
+#include "dynamics/rocket_transient.h"
+#include "fem/body.h"
+#include "fem/quasi_static_force.h"
+#include "fluid/gas.h"
+
+namespace vmbeam::app {
+
+/// One set of files in the verb's staging folder. observe() may be called at every output
+/// time; close() completes the files (after it nothing is written) before the folder commits.
+class OutputSink {
+ public:
+  virtual ~OutputSink() = default;
+  virtual void observe(const dyn::TransientView& v) = 0;
+  virtual void close() = 0;
+  /// The names of the files written, for the verb's closing line.
+  virtual std::string files() const = 0;
+};
+
+/// history.csv: one row per output time (README "history.csv").
+class HistorySink final : public OutputSink {
+ public:
+  explicit HistorySink(const OutputFolder& folder);
+  void observe(const dyn::TransientView& v) override;
+  void close() override { file_.close(); }
+  std::string files() const override { return "history.csv"; }
+
+ private:
+  CheckedFile file_;
+};
+
+/// shapes.csv: the nodal fields at the shape times.
+class ShapesSink final : public OutputSink {
+ public:
+  explicit ShapesSink(const OutputFolder& folder);
+  void observe(const dyn::TransientView& v) override;
+  void close() override { file_.close(); }
+  std::string files() const override { return "shapes.csv"; }
+
+ private:
+  CheckedFile file_;
+};
+
+/// fields.pvd and fields_NNNNNN.vtu: the deformed line of nodes at the shape times and at
+/// every `every`-th output (0: shape times only), with u, y, theta, P, m(x, t), the chamber
+/// pressure and the gas velocity along the bore as point data (README "ParaView").
+class VtkSink final : public OutputSink {
+ public:
+  VtkSink(const OutputFolder& folder, const fem::Body& body, const fluid::GasProperties& gas, int every);
+  void observe(const dyn::TransientView& v) override;
+  void close() override;
+  std::string files() const override;
+
+ private:
+  const OutputFolder& folder_;
+  const fem::Body& body_;
+  fluid::GasProperties gas_;
+  int every_;
+  long outputs_ = 0;
+  fem::QuasiStaticAxialForce flow_;  // Mdot(x) at the nodes
+  PvdCollection pvd_;
+  // Node arrays, sized once.
+  std::vector<double> x_, y_, u_, deflection_, slope_, P_, m_, p_, v_gas_, mdot_;
+};
+
+/// The sinks the deck asks of `run` (and of `compare`'s FE run): history.csv, shapes.csv and,
+/// with output.vtk, the ParaView series.
+std::vector<std::unique_ptr<OutputSink>> transient_sinks(const Deck& deck, const OutputFolder& folder,
+                                                         const fem::Body& body);
+
+/// The view in the deck's output.frame: the mean axes as computed, or the case frame, whose
+/// fields are the solution before the rigid modes are taken out (measured from the case's
+/// undeformed position in the frame that moves with X).
+dyn::TransientView framed_view(const dyn::TransientView& v, OutputFrame frame);
+
+/// "a, b and c" of the sinks' file names.
+std::string file_list(const std::vector<std::unique_ptr<OutputSink>>& sinks);
+
+}  // namespace vmbeam::app
