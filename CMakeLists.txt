@@ -11,6 +11,7 @@ option(VMBEAM_BUILD_BENCH "Build the benchmark programs" ON)
 set(VMBEAM_SANITIZE "" CACHE STRING
     "Sanitizers to build every target with, as for -fsanitize= (e.g. address,undefined); empty: none")
 option(VMBEAM_FUZZ "Build the libFuzzer targets in tests/fuzz (Clang only; with VMBEAM_SANITIZE)" OFF)
+option(VMBEAM_PYTHON "Build the Python module vmbeam (pybind11; off when it is not found)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -49,6 +50,25 @@ if(VMBEAM_FUZZ)
     message(FATAL_ERROR "VMBEAM_FUZZ needs VMBEAM_SANITIZE (e.g. address,undefined): a fuzzer "
                         "without sanitizers finds crashes only")
   endif()
+endif()
+
+# The Python module links the static libraries into a shared object, so they are built as
+# position-independent code; not under sanitizers, whose runtime a plain python3 cannot load.
+if(VMBEAM_PYTHON AND NOT VMBEAM_SANITIZE)
+  # Debian's interpreter, whose headers python3-dev installs, before any other python3 on PATH.
+  if(EXISTS /usr/bin/python3 AND NOT Python_EXECUTABLE)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG QUIET)
+  if(pybind11_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(WARNING "vmbeam: pybind11 not found (Debian pybind11-dev, python3-dev): the Python module is not built")
+    set(VMBEAM_PYTHON OFF)
+  endif()
+else()
+  set(VMBEAM_PYTHON OFF)
 endif()
 
 # Warnings for the project's own targets only.

@@ -36,3 +36,7 @@ target_link_libraries(vmbeam_app
 
 add_executable(vmbeam main.cpp)
 target_link_libraries(vmbeam PRIVATE vmbeam_app CLI11::CLI11 vmbeam_warnings)
+
+if(VMBEAM_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -15,7 +15,7 @@
 
 namespace vmbeam::app {
 
-int verb_check(const Deck& deck, const VerbOptions& opt) {
+nlohmann::json check_report(const Deck& deck) {
   const fem::Body body = build_body(deck);
   const double t0 = 0.0;
   const auto mm = body.mass_moments(t0);
@@ -65,17 +65,24 @@ int verb_check(const Deck& deck, const VerbOptions& opt) {
   j["mach_max"] = j["flow"]["mach_max"];  // the chamber Mach number, also at the top level
   const auto modes = deck_frozen_modes(deck, body, t0, 3);
   j["modes"] = modes_json(modes);
+  return j;
+}
 
+int verb_check(const Deck& deck, const VerbOptions& opt) {
+  const nlohmann::json j = check_report(deck);
   if (opt.json) {
     fmt::print("{}\n", j.dump());
     return 0;
   }
   fmt::print("Deck {} is valid.\n\n", deck.path);
-  fmt::print("  length                 {:g}\n  elements               {}\n", deck.length(), body.mesh().element_count());
-  fmt::print("  total mass at t = 0    {:.6g}\n", mm.mass);
-  if (std::isfinite(tb)) fmt::print("  burnout time           {:.6g}  (mass then {:.6g})\n", tb, j["mass_at_burnout"].get<double>());
+  fmt::print("  length                 {:g}\n  elements               {}\n", deck.length(), j["elements"].get<int>());
+  fmt::print("  total mass at t = 0    {:.6g}\n", j["mass_total"].get<double>());
+  if (!j["burnout_time"].is_null()) {
+    fmt::print("  burnout time           {:.6g}  (mass then {:.6g})\n", j["burnout_time"].get<double>(),
+               j["mass_at_burnout"].get<double>());
+  }
   fmt::print("{}", grain_report_text(j["grains"]));
-  fmt::print("  wave speed sqrt(EA/m)  {:.6g}\n", wave_speed);
+  fmt::print("  wave speed sqrt(EA/m)  {:.6g}\n", j["wave_speed"].get<double>());
   fmt::print("  rigid acceleration     {:.6g}", j["rigid_acceleration"].get<double>());
   if (deck.flight.gravity > 0.0) fmt::print("  ({:.5g} g)", j["rigid_acceleration_g"].get<double>());
   fmt::print("\n  static elongation      {:.6g}\n", j["static_elongation"].get<double>());

@@ -1,6 +1,7 @@
 // The program's verbs: each takes a validated deck and its options and returns an exit code.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 
@@ -21,6 +22,9 @@ struct VerbOptions {
     return *out;
   }
 };
+
+/// What `check --json` prints: the derived quantities at t = 0 (README, Outputs).
+nlohmann::json check_report(const Deck& deck);
 
 int verb_check(const Deck& deck, const VerbOptions& opt);
 int verb_modes(const Deck& deck, const VerbOptions& opt);

@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libsuitesparse-dev libspectra-dev libgtest-dev
   libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   python3 python3-matplotlib
+  pybind11-dev python3-dev python3-numpy  # the Python module (apps/python)
   python3-vtk9  # reads the .vtu output back in tests/output (the test needs only the standard library without it)
 )
 missing=()
