@@ -407,6 +407,10 @@ Deck parse_deck(toml::table root, const std::vector<std::string>& overrides,
   d.solver.alpha = r.number("solver.alpha").value_or(-0.05);
   d.solver.rho_inf = r.number("solver.rho_inf").value_or(0.8);
   d.solver.safety = r.number("solver.safety").value_or(0.9);
+  if (d.mesh.mass == fem::MassScheme::centroid && (d.solver.method == dyn::Method::central_difference ||
+                                                   (d.solver.method == dyn::Method::newmark && 2 * d.solver.beta < d.solver.gamma)))
+    throw InputError("mesh.mass", "\"centroid\"", "needs an unconditionally stable solver.method: its bar mass is nearly "
+                     "singular, so an explicit stable step would be about 6e-5 of h/c (docs/accuracy.md)");
   // The integrator library decides the ranges, in one place (dyn::validate); the names of
   // its parameters are the deck's under [solver].
   const dyn::IntegratorParameters parameters = integrator_parameters(d.solver);

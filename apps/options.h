@@ -33,8 +33,11 @@ struct OptionNames;
 
 template <>
 struct OptionNames<fem::MassScheme> {
-  static constexpr std::array<std::pair<fem::MassScheme, std::string_view>, 2> table{
-      {{fem::MassScheme::consistent, "consistent"}, {fem::MassScheme::lumped, "lumped"}}};
+  static constexpr std::array<std::pair<fem::MassScheme, std::string_view>, 4> table{
+      {{fem::MassScheme::consistent, "consistent"},
+       {fem::MassScheme::lumped, "lumped"},
+       {fem::MassScheme::blended, "blended"},
+       {fem::MassScheme::centroid, "centroid"}}};
 };
 template <>
 struct OptionNames<AxialForceModel> {

@@ -150,13 +150,18 @@ void StructuralMatrices::lump(ElementMass& m) const {
   m.beam = lump_beam(m.beam, m.total);
 }
 
+void StructuralMatrices::apply_scheme(ElementMass& m) const {
+  if (scheme_ == MassScheme::lumped) lump(m);
+  if (transforms_bar_mass(scheme_)) m.bar = scheme_bar_mass(scheme_, m.bar);
+}
+
 template <class Density>
 void StructuralMatrices::fill_line_mass(double t, Density&& density, bool split, bool with_points, SparseMatrix& M) {
   Assembler::clear(M);
   ElementMass em;
   for (int e = 0; e < body_.mesh().element_count(); ++e) {
     element_mass(e, t, density, split, mq_.data(), em);
-    if (scheme_ == MassScheme::lumped) lump(em);
+    apply_scheme(em);
     assembler_.add(e, field_matrix(field(), em.bar, em.beam), M);
   }
   if (with_points) add_point_masses(M);
@@ -186,11 +191,29 @@ void StructuralMatrices::fill_mass_rate(double t, SparseMatrix& Mdot) {
     return;
   }
   auto rate = [&](int e, double x) { return body_.line_mass_rate(e, x, t); };
-  if (scheme_ == MassScheme::consistent) {
+  if (scheme_ == MassScheme::consistent || scheme_ == MassScheme::blended) {
+    // Both are linear in m: the scheme's matrix of the rate is the rate of its matrix.
     fill_line_mass(t, rate, true, false, Mdot);
     for (int e = 0; e < body_.mesh().element_count(); ++e) {
       ElementMass em;
-      if (add_point_rates(e, t, em)) assembler_.add(e, field_matrix(field(), em.bar, em.beam), Mdot);
+      if (!add_point_rates(e, t, em)) continue;
+      em.bar = scheme_bar_mass(scheme_, em.bar);
+      assembler_.add(e, field_matrix(field(), em.bar, em.beam), Mdot);
+    }
+    return;
+  }
+  if (scheme_ == MassScheme::centroid) {
+    // Not linear in m: d/dt of w w^T / W from the consistent mass and its rate.
+    Assembler::clear(Mdot);
+    ElementMass em, er, point;
+    for (int e = 0; e < body_.mesh().element_count(); ++e) {
+      element_mass(e, t, [&](int el, double x) { return body_.line_mass(el, x, t); }, true, mq_.data(), em);
+      element_mass(e, t, rate, true, mq_.data(), er);
+      if (add_point_rates(e, t, point)) {
+        er.bar += point.bar;
+        er.beam += point.beam;
+      }
+      assembler_.add(e, field_matrix(field(), scheme_bar_mass_rate(scheme_, em.bar, er.bar), er.beam), Mdot);
     }
     return;
   }
@@ -309,7 +332,7 @@ std::vector<StructuralMatrices::ElementEigenBound> StructuralMatrices::element_e
   for (int e = 0; e < mesh.element_count(); ++e) {
     const double h = mesh.element_length(e);
     element_mass(e, t, [&](int el, double x) { return body_.line_mass(el, x, t); }, true, m.data(), em);
-    if (scheme_ == MassScheme::lumped) lump(em);
+    apply_scheme(em);
     const Section& sec = body_.element_section(e);
     const Mat6 Me = field_matrix(field(), em.bar, em.beam);
     out[e].stiffness = lambda_max(

@@ -7,12 +7,9 @@
 #include "fem/assembler.h"
 #include "fem/body.h"
 #include "fem/element_kernels.h"
+#include "fem/mass_scheme.h"
 
 namespace vmbeam::fem {
-
-/// Consistent mass (m(x, t) integrated against the shape functions) or lumped mass
-/// (row-sum for the bar, HRZ for the beam).
-enum class MassScheme { consistent, lumped };
 
 /// Builds the constant elastic stiffness once and refills M(t) and K_G(P) in place on the
 /// shared pattern. m(x, t) and P(x) are sampled at the Gauss points of each element, so any
@@ -81,6 +78,9 @@ class StructuralMatrices {
   void element_mass(int e, double t, Density&& density, bool split, double* m_q, ElementMass& out) const;
   // Row-sum (bar) and HRZ (beam) lumping of an element mass.
   void lump(ElementMass& m) const;
+  // The scheme's element mass from the consistent one: lumped, or the bar transformed
+  // (fem/mass_scheme.h).
+  void apply_scheme(ElementMass& m) const;
   template <class Density>
   void fill_line_mass(double t, Density&& density, bool split, bool with_points, SparseMatrix& M);
   void add_point_masses(SparseMatrix& M) const;

@@ -26,3 +26,8 @@ add_dependencies(test_validation_paper vmbeam)
 vmbeam_add_test(test_cli_end_burner_order LABEL verification SOURCES test_cli_end_burner_order.cpp)
 target_compile_definitions(test_cli_end_burner_order PRIVATE VMBEAM_EXE="$<TARGET_FILE:vmbeam>")
 add_dependencies(test_cli_end_burner_order vmbeam)
+
+# meshes/paper_fast.toml against the paper case's exact solution, and the mass-scheme keys.
+vmbeam_add_test(test_accuracy_paper_fast LABEL validation SOURCES test_accuracy_paper_fast.cpp)
+target_compile_definitions(test_accuracy_paper_fast PRIVATE VMBEAM_EXE="$<TARGET_FILE:vmbeam>")
+add_dependencies(test_accuracy_paper_fast vmbeam)

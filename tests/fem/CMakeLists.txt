@@ -25,3 +25,7 @@ vmbeam_add_test(fem_modal_accuracy_tests LABEL verification
 vmbeam_add_test(fem_modes_in_app_tests LABEL unit
   SOURCES test_modes_in_app.cpp
   LIBS vmbeam_app)
+# The blended and centroid bar masses: dispersion orders against the exact frequencies.
+vmbeam_add_test(fem_mass_scheme_tests LABEL verification
+  SOURCES test_mass_schemes.cpp
+  LIBS vmbeam_fem)
