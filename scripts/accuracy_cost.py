@@ -17,7 +17,10 @@ docs/validation.md Secs. 1-2), never against vmbeam's own output:
   neglected terms are O(1/lambda_1) = 4e-5 of e_s).
 
 The cost is the transient's wall time as `run` reports it (summary.json `wall_time_s`, the
-history rows included), the minimum over --repeat runs. Writes docs/figures/accuracy_cost.png
+history rows included), the minimum over --repeat runs, and the process's CPU time (user +
+system, the whole run from start to exit, minimum over the runs). The figure plots the CPU time:
+on a shared, loaded machine the wall time waits for other work, the CPU time much less, and on
+an idle one the transient's wall time is below the process's CPU time. Writes docs/figures/accuracy_cost.png
 and docs/figures/accuracy_cost.json.
 """
 
@@ -25,6 +28,7 @@ import argparse
 import json
 import math
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -77,7 +81,7 @@ def candidates(b):
     for n in (50, 100, 200):
         c.append((f"consistent_follow_{n}", "consistent, Newmark, dt = h/(c(t) sqrt 2) (step follows c)", n,
                   [f"mesh.elements={n}"] + schedule_sets(*schedule(b, n, 1 / math.sqrt(2)))))
-    for n, r in ((50, 4), (50, 8), (100, 8), (100, 16)):
+    for n, r in ((25, 4), (50, 4), (50, 8), (100, 8)):
         c.append((f"blended_dt_h_{r}c_{n}", "blended (M_c + M_l)/2, Newmark, dt = h/(r c0)", n,
                   [f"mesh.elements={n}", "mesh.mass=blended", f"solver.dt={h(n) / b.c / r:.9g}"]))
     for n in (10, 20, 40, 100):
@@ -102,16 +106,19 @@ def run_case(exe, sets, workdir, repeat):
     out = os.path.join(workdir, "out")
     argv = [exe, "run", os.path.join(ROOT, DECK), "-o", out, f"--set=solver.t_end={T_END}", "--set=output.every=1"]
     argv += [f"--set={s}" for s in sets]
-    walls = []
+    walls, cpus = [], []
     for _ in range(repeat):
+        r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
         p = subprocess.run(argv, capture_output=True, text=True)
+        r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
         if p.returncode != 0:
             return None, p.stderr.strip()
         with open(os.path.join(out, "summary.json")) as f:
             summary = json.load(f)
         walls.append(summary["wall_time_s"])
+        cpus.append(r1.ru_utime + r1.ru_stime - r0.ru_utime - r0.ru_stime)
     H = report.load_history(os.path.join(out, "history.csv"))
-    return (H, summary, min(walls)), None
+    return (H, summary, min(walls), min(cpus)), None
 
 
 def measure(b, H):
@@ -130,26 +137,29 @@ def plot(rows):
     for r in rows:
         if r["family"] not in fams:
             fams.append(r["family"])
-    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig, ax = plt.subplots(1, 2, figsize=(11, 5.0))
     marks = "osD^vx<>"
     for i, f in enumerate(fams):
-        rr = sorted([r for r in rows if r["family"] == f], key=lambda r: r["wall_s"])
-        x = [1e3 * r["wall_s"] for r in rr]
+        rr = sorted([r for r in rows if r["family"] == f], key=lambda r: r["process_cpu_s"])
+        x = [1e3 * r["process_cpu_s"] for r in rr]
         ax[0].loglog(x, [max(abs(r["phase40_percent"]), 1e-5) for r in rr], marks[i % len(marks)] + "-", label=f, ms=4)
         ax[1].loglog(x, [r["max_error_percent"] for r in rr], marks[i % len(marks)] + "-", label=f, ms=4)
         for r in rr:
-            ax[0].annotate(str(r["elements"]), (1e3 * r["wall_s"], max(abs(r["phase40_percent"]), 1e-5)), fontsize=6,
+            ax[0].annotate(str(r["elements"]), (1e3 * r["process_cpu_s"], max(abs(r["phase40_percent"]), 1e-5)), fontsize=6,
                            xytext=(2, 2), textcoords="offset points")
     ax[0].axhline(0.01, color="r", ls="--", lw=0.8)
     ax[1].axhline(0.5, color="r", ls="--", lw=0.8)
     for a in ax:
         a.axvline(50, color="r", ls=":", lw=0.8)
-        a.set_xlabel("transient wall time (ms), history every step")
+        a.set_xlabel("CPU time of the whole run (ms, min of 3), history every step")
     ax[0].set_ylabel("|phase error of the 40th maximum| (% of a period)")
     ax[1].set_ylabel("max |e - e_exact| / e_s over the run (%)")
     ax[0].set_title("paper case, t = 0.058 s; numbers: elements")
-    ax[1].legend(fontsize=6, loc="lower left")
-    fig.tight_layout()
+    ax[0].axhline(3e-4, color="0.5", ls=":", lw=0.8)
+    ax[0].annotate("resolution of the exact maxima times", (ax[0].get_xlim()[0], 3.2e-4), fontsize=6, color="0.4")
+    handles, labels = ax[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=7)
+    fig.tight_layout(rect=(0, 0.16, 1, 1))
     fig.savefig(FIG, dpi=110, metadata={"Software": None})
     plt.close(fig)
 
@@ -159,7 +169,12 @@ def main():
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "apps", "vmbeam"))
     ap.add_argument("--repeat", type=int, default=3, help="runs per candidate; the minimum wall time is kept")
     ap.add_argument("--only", nargs="*", help="names of candidates to run (the others are kept from the JSON)")
+    ap.add_argument("--plot-only", action="store_true", help="redraw the figure from the JSON, running nothing")
     args = ap.parse_args()
+    if args.plot_only:
+        with open(OUT) as f:
+            plot(json.load(f)["candidates"])
+        return
     b = report.Body(DECK)
     old = {}
     if args.only and os.path.exists(OUT):
@@ -176,13 +191,16 @@ def main():
         if res is None:
             print(f"{name}: refused or failed: {err}", flush=True)
             continue
-        H, summary, wall = res
+        H, summary, wall, cpu = res
         pe, me = measure(b, H)
         row = {"name": name, "family": family, "elements": n, "steps": summary["steps"], "wall_s": wall,
+               "process_cpu_s": cpu,
                "phase40_percent": pe, "max_error_percent": me, "sets": sets[:2] if "dt_schedule" in " ".join(sets) else sets}
         rows.append(row)
-        print(f"{name:24s} steps {summary['steps']:6d}  wall {1e3 * wall:8.2f} ms  phase40 {pe:+.5f} %  max err {me:.3f} %",
+        print(f"{name:24s} steps {summary['steps']:6d}  wall {1e3 * wall:8.2f} ms  cpu {1e3 * cpu:8.2f} ms  "
+              f"phase40 {pe:+.5f} %  max err {me:.3f} %",
               flush=True)
+    os.makedirs(os.path.dirname(OUT), exist_ok=True)
     with open(OUT, "w") as f:
         json.dump({"t_end": T_END, "deck": DECK, "candidates": rows}, f, indent=1)
     plot(rows)
