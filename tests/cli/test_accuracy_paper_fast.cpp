@@ -93,8 +93,9 @@ std::vector<double> crossing_maxima(const History& h, double level) {
 
 // The fast deck (20 elements, centroid bar mass, trapezoidal rule at Courant number 1 with the
 // step following c(t)) against the exact solution: the 40th maximum within 0.01 % of the local
-// period (measured 0.0004 %; meshes/paper.toml: -0.054 %), the elongation within 0.5 % of e_s
-// over the whole run (measured 0.01 %; meshes/paper.toml: 2.8 %), in 1,700 steps.
+// period (measured +0.0004 %; meshes/paper.toml: -0.059 %), the elongation within 0.5 % of e_s
+// over the whole run (measured 0.11 %, at the last step, which run shortens to land on t_end;
+// 0.0074 % before it; meshes/paper.toml: 2.8 %), in 1,672 steps.
 TEST(AccuracyPaperFast, FortiethMaximumWithinOneHundredthOfAPercent) {
   const std::string dir = "/tmp/vmbeam_accuracy_paper_fast";
   const auto r = run_vmbeam("run meshes/paper_fast.toml -o " + dir + " --json");
