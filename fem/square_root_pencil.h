@@ -129,12 +129,30 @@ void SquareRootPencil::element_rows(int e, F&& f, unsigned kinds) const {
     }
   }
   if (!lumped_.empty() || (kinds & bit(RowKind::mass)) == 0) return;
+  // The bar mass of the blended and centroid schemes (fem/mass_scheme.h) as squares: a share
+  // of the consistent rows, plus sqrt(w_a / 2) e_a (blended: half the row-sum lumped mass) or
+  // sqrt((1 - s) W) w^T / W (centroid: the element's mass at its centre of mass), with
+  // w = int m N dx.
+  const MassScheme scheme = sm_.mass_scheme();
+  const double consistent_share = scheme == MassScheme::blended    ? 0.5
+                                  : scheme == MassScheme::centroid ? centroid_consistent_share
+                                                                   : 1.0;
+  Vec2 w = Vec2::Zero();
   for (int q = 0; q < nq; ++q) {
     const double c = m_q_[static_cast<std::size_t>(e) * nq + q] * rule.weights[q] * 0.5 * h;
     if (c <= 0.0) continue;
-    if (has_axial(field)) emit_bar(RowKind::mass, std::sqrt(c), bar_shape(rule.points[q]));
+    if (has_axial(field)) {
+      emit_bar(RowKind::mass, std::sqrt(consistent_share * c), bar_shape(rule.points[q]));
+      w += c * bar_shape(rule.points[q]);
+    }
     if (has_lateral(field)) emit_beam(RowKind::mass, std::sqrt(c), beam_shape(rule.points[q], h));
   }
+  if (has_axial(field) && scheme == MassScheme::blended) {
+    for (int a = 0; a < 2; ++a)
+      if (w(a) > 0.0) emit_bar(RowKind::mass, std::sqrt(0.5 * w(a)), a == 0 ? Vec2(1.0, 0.0) : Vec2(0.0, 1.0));
+  }
+  if (has_axial(field) && scheme == MassScheme::centroid && w.sum() > 0.0)
+    emit_bar(RowKind::mass, std::sqrt((1.0 - centroid_consistent_share) * w.sum()), w / w.sum());
   // The consistent distribution of StructuralMatrices: translation m N N^T, rotary inertia
   // I N'^T N'.
   for (int k : points_by_element_[e]) {

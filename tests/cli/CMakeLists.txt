@@ -28,6 +28,6 @@ target_compile_definitions(test_cli_end_burner_order PRIVATE VMBEAM_EXE="$<TARGE
 add_dependencies(test_cli_end_burner_order vmbeam)
 
 # meshes/paper_fast.toml against the paper case's exact solution, and the mass-scheme keys.
-vmbeam_add_test(test_accuracy_paper_fast LABEL validation SOURCES test_accuracy_paper_fast.cpp)
+vmbeam_add_test(test_accuracy_paper_fast LABEL validation SOURCES test_accuracy_paper_fast.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_accuracy_paper_fast PRIVATE VMBEAM_EXE="$<TARGET_FILE:vmbeam>")
 add_dependencies(test_accuracy_paper_fast vmbeam)

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_runner.h"
 
 using vmbeam::test::run_vmbeam;
@@ -130,4 +132,20 @@ TEST(AccuracyPaperFast, MassSchemeErrorsNameKeyAndValue) {
     const auto ok = run_vmbeam(std::string("check meshes/paper.toml --set mesh.mass=") + scheme);
     EXPECT_EQ(ok.status, 0) << scheme << ": " << ok.err;
   }
+}
+
+// `modes` and `check` on the fast deck: the frozen axial frequencies of the centroid bar are
+// (2c/h) tan(k h / 2) (docs/accuracy.md (2.1)), to 1e-7 (the consistent share moves them by
+// 1e-8 / (2 cos^2(kh/2)) at most; the modes' own accuracy is 1e-6 of the spectrum's scale).
+TEST(AccuracyPaperFast, ModesOfTheCentroidBarFollowTheClosedForm) {
+  const auto r = run_vmbeam("modes meshes/paper_fast.toml --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const PaperBar b;
+  const double h = b.L / 20.0;
+  for (int i = 1; i <= 3; ++i) {
+    const double closed = 2.0 * b.c / h * std::tan(i * pi / 40.0);
+    EXPECT_NEAR(j["axial_rad_s"][i - 1].get<double>(), closed, 1e-7 * closed) << "mode " << i;
+  }
+  EXPECT_EQ(run_vmbeam("check meshes/paper_fast.toml").status, 0);
 }
