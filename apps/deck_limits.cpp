@@ -112,7 +112,12 @@ double smallest_element(const SegmentSpec& s) {
 double unit_element_eigenvalue(bool beam, fem::MassScheme scheme, int quadrature_points) {
   const fem::KernelTables tables(quadrature_points);
   const std::vector<double> ones(static_cast<std::size_t>(quadrature_points), 1.0);
-  if (!beam) return scheme == fem::MassScheme::lumped ? 4.0 : 12.0;  // closed forms of the 2x2 pencil
+  if (!beam) {  // closed forms of the 2x2 pencil (docs/accuracy.md Secs. 1-2)
+    if (scheme == fem::MassScheme::lumped) return 4.0;
+    if (scheme == fem::MassScheme::blended) return 6.0;
+    if (scheme == fem::MassScheme::centroid) return 12.0 / fem::centroid_consistent_share;
+    return 12.0;
+  }
   fem::Mat4 M = tables.beam_mass(ones.data(), 1.0);
   if (scheme == fem::MassScheme::lumped) M = fem::lump_beam(M, 1.0);
   const Eigen::GeneralizedSelfAdjointEigenSolver<fem::Mat4> es(fem::beam_stiffness(1.0, 1.0), M,

@@ -213,3 +213,17 @@ chamber_pressure = 2000
 )");
   expect_refused("modes", deck, "--count 3", "segment.0.elements", 120.0);
 }
+
+// The explicit step limit of the blended bar mass is 2h / (c sqrt 6) = 0.816 h/c (its 2x2
+// pencil's largest eigenvalue is 6 EA / (m h^2), docs/accuracy.md), not the consistent mass's
+// 0.577 h/c: 0.7 h/c runs, 0.9 h/c is refused naming solver.dt. Body I small so the lateral
+// field's limit is far above. Before, 0.7 h/c was refused with the consistent mass's limit.
+TEST(CliLimits, BlendedBarMassHasItsOwnExplicitLimit) {
+  const double h_over_c = 10.0 / std::sqrt(30.0e6 * 7.53 / 0.011);  // 10 elements of the paper body
+  const std::string common = " --set mesh.elements=10 --set body.I=0.01 --set 'mesh.mass=\"blended\"'"
+                             " --set solver.method=central-difference --set solver.t_end=1e-3";
+  const std::string ok = fresh_dir("blended_ok");
+  const auto r = run_vmbeam("run " + kPaper + " -o " + ok + common + " --set solver.dt=" + std::to_string(0.7 * h_over_c));
+  EXPECT_EQ(r.status, 0) << r.err;
+  expect_refused("run", kPaper, common + " --set solver.dt=" + std::to_string(0.9 * h_over_c), "solver.dt");
+}
