@@ -8,19 +8,41 @@
 #include "apps/input_error.h"
 #include "apps/model_builder.h"
 #include "apps/transient_setup.h"
+#include "dynamics/series/quasi_static.h"
+#include "fem/grain.h"
+#include "fluid/pressure_history.h"
 
 namespace vmbeam::app {
 
-series::SeriesProblem series_problem(const Deck& deck) {
-  if (deck.segments.size() != 1) {
-    throw InputError("segment", std::to_string(deck.segments.size()) + " segments",
-                     "the series solution (paper Sec. V) needs one uniform [body]");
-  }
+namespace {
+
+// The key of segment k's section: "body" in the [body] form, "segment.k" otherwise.
+std::string section_key(const Deck& deck, std::size_t k) {
+  return deck.short_form ? std::string("body") : "segment." + std::to_string(k);
+}
+
+// Constant end forces from t = 0: a constant chamber pressure without ramps.
+bool constant_loads(const Deck& deck) {
+  return deck.flow.pressure_form == "constant" &&
+         dynamic_cast<const fluid::ConstantPressure*>(deck.flow.model.pressure.get()) != nullptr;
+}
+
+// The paper's linear burn m0 (1 - beta t) of (5.15) on one segment, and, with a case mass,
+// an end before burnout (where the closed form's mass law stops holding).
+bool paper_body(const Deck& deck, const fem::Body& body) {
+  if (deck.segments.size() != 1 || deck.flow.mass_flow) return false;
+  if (dynamic_cast<const fem::UniformGrain*>(&body.segment_grain(0)) == nullptr) return false;
+  const SegmentSpec& s = deck.segments[0];
+  const bool burns_out = s.case_mass > 0.0 && s.grain.burn_rate > 0.0 &&
+                         deck.solver.t_end >= s.grain.propellant_mass / s.grain.burn_rate;
+  return !burns_out;
+}
+
+}  // namespace
+
+SeriesKind series_kind(const Deck& deck) {
   if (!deck.point_masses.empty()) {
-    throw InputError("point_mass", "", "the series solution (paper Sec. V) has no point masses");
-  }
-  if (deck.flow.pressure_form != "constant" || deck.flow.mass_flow) {
-    throw InputError("flow.chamber_pressure", "", "the series solution needs a constant pressure and the grain's uniform burn (step load, Sec. 5.2)");
+    throw InputError("point_mass", "", "the series solutions (paper Sec. V and its Galerkin extension) have no point masses");
   }
   if (deck.flow.model.gimbal.angle != 0.0) {
     throw InputError("flow.gimbal_angle", format_value(deck.flow.model.gimbal.angle), "the series solution has no gimbal force");
@@ -30,12 +52,31 @@ series::SeriesProblem series_problem(const Deck& deck) {
     throw InputError("model", "", "the series solution is the paper's model: model.pressure_tension = \"wall\", "
                                   "model.axial_force = \"dynamic\", model.mass_rate_term = false");
   }
-  const SegmentSpec& s = deck.segments[0];
-  if (s.case_mass > 0.0 && s.grain.burn_rate > 0.0 && deck.solver.t_end >= s.grain.propellant_mass / s.grain.burn_rate) {
-    throw InputError("solver.t_end", format_value(deck.solver.t_end),
-                     "past burnout at " + format_value(s.grain.propellant_mass / s.grain.burn_rate) +
-                         ", where the series' m0 (1 - beta t) (5.15) stops holding");
+  // The Galerkin basis is the free-free modes of one uniform case: the sections may not differ.
+  const SegmentSpec& s0 = deck.segments.front();
+  for (std::size_t k = 1; k < deck.segments.size(); ++k) {
+    const SegmentSpec& s = deck.segments[k];
+    const std::pair<const char*, std::pair<double, double>> fields[] = {
+        {"E", {s.E, s0.E}}, {"area", {s.area, s0.area}}, {"I", {s.I, s0.I}}, {"case_mass", {s.case_mass, s0.case_mass}}};
+    for (const auto& [name, v] : fields) {
+      if (v.first != v.second) {
+        throw InputError(section_key(deck, k) + "." + name, format_value(v.first),
+                         "the series solution needs one uniform case section: it differs from " +
+                             section_key(deck, 0) + "." + name + " = " + format_value(v.second) +
+                             " (only the grains may differ between segments)");
+      }
+    }
   }
+  return paper_body(deck, build_body(deck)) && constant_loads(deck) ? SeriesKind::closed_form : SeriesKind::galerkin;
+}
+
+series::SeriesProblem series_problem(const Deck& deck) {
+  if (series_kind(deck) != SeriesKind::closed_form) {
+    throw InputError("segment", std::to_string(deck.segments.size()) + " segments",
+                     "the closed-form series (paper Sec. V) needs the paper's body: one uniform [body] with a "
+                     "uniform burn and a constant chamber pressure");
+  }
+  const SegmentSpec& s = deck.segments[0];
   series::SeriesProblem p;
   p.L = s.length;
   p.EA = s.E * s.area;
@@ -74,52 +115,151 @@ std::vector<OutputTime> output_times(const Deck& deck) {
   return out;
 }
 
-SeriesRun::SeriesRun(const Deck& deck) : deck_(deck), problem_(series_problem(deck)) {
+SeriesRun::SeriesRun(const Deck& deck) : deck_(deck), kind_(series_kind(deck)) {
   deck.check_mass_positive_until(deck.solver.t_end, "solver.t_end");
-  series::InitialFields ic;
-  if (deck.initial.lateral_mode > 0) {
-    // The FE run starts from its own discrete bending mode; here the exact free-free mode,
-    // scaled the same way (largest deflection = amplitude).
-    const int k = deck.initial.lateral_mode;
-    const series::FreeFreeBeamModes modes(problem_.L, problem_.EI, problem_.m0, k);
-    double peak = 0.0;
-    for (int i = 0; i <= 2000; ++i) peak = std::max(peak, std::abs(modes.psi(k, -problem_.L / 2 + problem_.L * i / 2000.0)));
-    const double scale = deck.initial.lateral_amplitude / peak;
-    ic.y0 = [modes, k, scale](double x) { return scale * modes.psi(k, x); };
-    if (problem_.n_lateral < k) {
-      throw InputError("series.lateral_terms", std::to_string(problem_.n_lateral),
-                       "fewer than initial.lateral_mode = " + std::to_string(k));
+  if (kind_ == SeriesKind::closed_form) {
+    problem_ = series_problem(deck);
+    const series::SeriesProblem& p = *problem_;
+    series::InitialFields ic;
+    if (deck.initial.lateral_mode > 0) {
+      // The FE run starts from its own discrete bending mode; here the exact free-free mode,
+      // scaled the same way (largest deflection = amplitude).
+      const int k = deck.initial.lateral_mode;
+      const series::FreeFreeBeamModes modes(p.L, p.EI, p.m0, k);
+      double peak = 0.0;
+      for (int i = 0; i <= 2000; ++i) peak = std::max(peak, std::abs(modes.psi(k, -p.L / 2 + p.L * i / 2000.0)));
+      const double scale = deck.initial.lateral_amplitude / peak;
+      ic.y0 = [modes, k, scale](double x) { return scale * modes.psi(k, x); };
+      if (p.n_lateral < k) {
+        throw InputError("series.lateral_terms", std::to_string(p.n_lateral),
+                         "fewer than initial.lateral_mode = " + std::to_string(k));
+      }
     }
+    try {
+      solution_ = std::make_unique<series::SeriesSolution>(p, ic, deck.solver.t_end);
+    } catch (const numerics::ParameterError& e) {
+      // The series' own names of the deck's quantities (SeriesProblem, series_problem above).
+      throw input_error(e, {{"L", "body.length"},
+                            {"EA", "body.E"},
+                            {"EI", "body.I"},
+                            {"m0", "grain.m0"},
+                            {"beta", "grain.burn_rate"},
+                            {"F_f", "flow.chamber_pressure"},
+                            {"F_a", "flow.chamber_pressure"},
+                            {"n_axial", "series.terms"},
+                            {"n_lateral", "series.lateral_terms"},
+                            {"t_end", "solver.t_end"}},
+                        "series");
+    }
+    static_elongation_ = series::quasi_static_elongation(p);
+    return;
   }
+
+  // The Galerkin series: the grains of the element model's body on the uniform case.
+  if (deck.series.form != series::AxialForm::exact) {
+    throw InputError("series.form", "", "selects a closed form of the paper's uniform body; the Galerkin series "
+                                        "of this deck integrates its modal equations and takes only \"exact\"");
+  }
+  if (deck.series.terms > kGalerkinMaxTerms) {
+    throw InputError("series.terms", std::to_string(deck.series.terms),
+                     "the Galerkin series (non-uniform grain) takes at most " + std::to_string(kGalerkinMaxTerms) +
+                         " axial modes: its modal mass matrix is full");
+  }
+  if (deck.initial.lateral_mode > deck.series.lateral_terms) {
+    throw InputError("series.lateral_terms", std::to_string(deck.series.lateral_terms),
+                     "fewer than initial.lateral_mode = " + std::to_string(deck.initial.lateral_mode));
+  }
+  body_ = std::make_shared<const fem::Body>(build_body(deck));
+  const SegmentSpec& s0 = deck.segments.front();
+  series::GalerkinProblem p;
+  p.L = deck.length();
+  p.EA = s0.E * s0.area;
+  p.EI = s0.E * s0.I;
+  const fem::Body* body = body_.get();
+  p.mass = [body](double x, double t) { return body->line_mass(body->mesh().locate(x), x, t); };
+  double x = -0.5 * p.L;
+  for (std::size_t k = 0; k + 1 < deck.segments.size(); ++k) p.breakpoints.push_back(x += deck.segments[k].length);
+  const fluid::FlowModel flow = deck.flow.model;
+  p.ends = [flow](double t) { return flow.end_forces(t, 0.0); };  // no gimbal: no jet term
+  p.gravity_axial = deck.flight.gravity * std::sin(deck.flight.theta0_deg * std::numbers::pi / 180.0);
+  p.n_axial = deck.series.terms;
+  p.n_lateral = deck.series.lateral_terms;
+  p.rtol = kGalerkinTolerance;
+  p.t_end = deck.solver.t_end;
+  series::GalerkinInitial ic;
   try {
-    solution_ = std::make_unique<series::SeriesSolution>(problem_, ic, deck.solver.t_end);
+    if (deck.initial.lateral_mode > 0) {
+      // Mode k of the unstressed lateral problem at t = 0 in the Galerkin basis, as the FE
+      // run starts from mode k of its own discretization.
+      const series::GalerkinSeries modes(p);
+      ic.eta = modes.lateral_mode_shape(deck.initial.lateral_mode, deck.initial.lateral_amplitude);
+    }
+    galerkin_ = std::make_unique<series::GalerkinSeries>(p, ic);
   } catch (const numerics::ParameterError& e) {
-    // The series' own names of the deck's quantities (SeriesProblem, series_problem above).
     throw input_error(e, {{"L", "body.length"},
                           {"EA", "body.E"},
                           {"EI", "body.I"},
-                          {"m0", "grain.m0"},
-                          {"beta", "grain.burn_rate"},
-                          {"F_f", "flow.chamber_pressure"},
-                          {"F_a", "flow.chamber_pressure"},
+                          {"mass", "grain"},
                           {"n_axial", "series.terms"},
                           {"n_lateral", "series.lateral_terms"},
                           {"t_end", "solver.t_end"}},
                       "series");
   }
+  // At the time of the largest end force, as for the FE run (TransientSetup::static_elongation).
+  double F = -1.0, t_peak = 0.0;
+  for (int k = 0; k <= 256; ++k) {
+    const double t = deck.solver.t_end * k / 256.0;
+    const fem::EndForces e = p.ends(t);
+    if (std::max(std::abs(e.forward), std::abs(e.nozzle)) > F) {
+      F = std::max(std::abs(e.forward), std::abs(e.nozzle));
+      t_peak = t;
+    }
+  }
+  static_elongation_ = galerkin_->static_elongation(t_peak);
 }
 
-HistoryRow SeriesRun::row(double t) const {
-  const auto snap = solution_->at(t);
-  const double L2 = 0.5 * problem_.L;
-  const double M0 = problem_.m0 * problem_.L;
-  const double T = problem_.F_f - problem_.F_a;
-  const double g = deck_.flight.gravity * std::sin(deck_.flight.theta0_deg * std::numbers::pi / 180.0);
-  const double b = problem_.beta;
+void SeriesRun::at(double t) {
+  if (galerkin_ && galerkin_->time() != t) galerkin_->advance_to(t);
+}
+
+HistoryRow SeriesRun::row(double t) {
   HistoryRow r{};
   r.t = t;
+  r.pressure = deck_.flow.model.p(t);
+  r.energy = std::nan("");
+  const double g = deck_.flight.gravity * std::sin(deck_.flight.theta0_deg * std::numbers::pi / 180.0);
+  if (galerkin_) {
+    at(t);
+    const series::GalerkinSeries& s = *galerkin_;
+    const double L2 = 0.5 * s.problem().L;
+    r.mass_total = s.mass();
+    r.X = s.X();
+    r.Xdot = s.Xdot();
+    r.Xddot = s.Xddot();
+    r.thrust = s.thrust();
+    r.u_aft = s.u(-L2);
+    r.u_mid = s.u(0.0);
+    r.u_fwd = s.u(L2);
+    r.elongation = s.elongation();
+    r.y_aft = s.y(-L2);
+    r.y_mid = s.y(0.0);
+    r.y_fwd = s.y(L2);
+    r.P_aft = s.P(-L2);
+    r.P_mid = s.P(0.0);
+    r.P_fwd = s.P(L2);
+    r.x_cm = s.centre_of_mass() - r.u_mid;
+    return r;
+  }
+  const series::SeriesProblem& p = *problem_;
+  const auto snap = solution_->at(t);
+  const double L2 = 0.5 * p.L;
+  const double M0 = p.m0 * p.L;
+  const double T = p.F_f - p.F_a;
+  const double b = p.beta;
   r.mass_total = M0 * (1.0 - b * t);
-  // Rigid flight from (5.8) with M = M0 (1 - beta t) integrated in closed form.
+  // Rigid flight from (5.8) with M = M0 (1 - beta t) integrated in closed form. The
+  // uniform burn keeps the mean axes at the frame of (5.8) (m_t / m is uniform, so the
+  // mean-axis drift of docs/moving_mass.md Sec. 3 vanishes).
   const double a0 = T / M0;
   r.Xddot = a0 / (1.0 - b * t) - g;
   if (b * t > 1e-6) {
@@ -131,7 +271,6 @@ HistoryRow SeriesRun::row(double t) const {
     r.X = a0 * (0.5 * t * t + b * t * t * t / 6.0) - 0.5 * g * t * t;
   }
   r.thrust = T;
-  r.pressure = deck_.flow.model.p(t);
   r.u_aft = snap.u(-L2);
   r.u_mid = snap.u(0.0);
   r.u_fwd = snap.u(L2);
@@ -142,13 +281,34 @@ HistoryRow SeriesRun::row(double t) const {
   r.P_aft = snap.P(-L2);
   r.P_mid = snap.P(0.0);
   r.P_fwd = snap.P(L2);
-  r.energy = std::nan("");
+  r.x_cm = -r.u_mid;  // the uniform body's centre of mass is at x = 0
   return r;
 }
 
-void SeriesRun::write_shape(std::ostream& os, double t, const std::vector<double>& x) const {
+void SeriesRun::write_shape(std::ostream& os, double t, const std::vector<double>& x) {
+  if (galerkin_) {
+    at(t);
+    for (double xi : x) os << t << ',' << xi << ',' << galerkin_->u(xi) << ',' << galerkin_->y(xi) << ',' << galerkin_->P(xi) << '\n';
+    return;
+  }
   const auto snap = solution_->at(t);
   for (double xi : x) os << t << ',' << xi << ',' << snap.u(xi) << ',' << snap.y(xi) << ',' << snap.P(xi) << '\n';
+}
+
+nlohmann::json SeriesRun::summary() const {
+  nlohmann::json j;
+  j["solution"] = kind_name();
+  j["terms"] = deck_.series.terms;
+  j["lateral_terms"] = deck_.series.lateral_terms;
+  if (galerkin_) {
+    const series::AdaptiveStats& st = galerkin_->stats();
+    j["form"] = "galerkin";
+    j["tolerance"] = kGalerkinTolerance;
+    j["integration"] = {{"steps", st.steps}, {"rejected", st.rejected}, {"evaluations", st.evaluations}};
+  } else {
+    j["form"] = deck_.series.form;
+  }
+  return j;
 }
 
 }  // namespace vmbeam::app

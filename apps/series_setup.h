@@ -1,18 +1,35 @@
-// The paper's series solution set up from a deck, and its samples in the run's formats.
+// The series solution set up from a deck (the paper's closed form or the Galerkin series), sampled in the run's formats.
 #pragma once
 
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <vector>
 
 #include "apps/deck.h"
 #include "apps/field_sampling.h"
+#include "dynamics/series/galerkin_series.h"
 #include "dynamics/series/series_solution.h"
+#include "fem/body.h"
 
 namespace vmbeam::app {
 
-/// The series applies to the paper's body: one uniform segment, uniform burn, no point
-/// masses, constant chamber pressure (the Bessel solution needs a step load, Sec. 5.2).
-/// Anything else is an InputError naming the key that departs from it.
+/// Relative tolerance of the Galerkin series' time integration (README "series and compare").
+inline constexpr double kGalerkinTolerance = 1e-10;
+/// Most axial modes the Galerkin series takes (its modal mass matrix is full).
+inline constexpr int kGalerkinMaxTerms = 100;
+
+/// Which series a deck gets (README "series and compare"): the paper's closed form for the
+/// paper's body (one segment, the uniform linear burn m0 (1 - beta t), constant end forces,
+/// an end time before burnout when the case has mass of its own), the Galerkin series on
+/// the case's free-free modes for any other grain on one uniform case section.
+enum class SeriesKind { closed_form, galerkin };
+
+/// The series kind of a deck, or an InputError naming the key that no series can take
+/// (point masses, a gimbal, case sections that differ, a model other than the paper's).
+SeriesKind series_kind(const Deck& deck);
+
+/// The paper's closed-form problem of a deck whose series_kind is closed_form.
 series::SeriesProblem series_problem(const Deck& deck);
 
 /// The output times `run` would write: every output.every-th step of solver.dt up to
@@ -23,20 +40,35 @@ struct OutputTime {
 };
 std::vector<OutputTime> output_times(const Deck& deck);
 
-/// Evaluates the series solution of a deck at the output times.
+/// Evaluates the deck's series at ascending output times (the Galerkin series marches
+/// forward, so a time before the last one asked for is an error).
 class SeriesRun {
  public:
   explicit SeriesRun(const Deck& deck);
   /// The history.csv row at time t (energy is not defined for the series: NaN).
-  HistoryRow row(double t) const;
+  HistoryRow row(double t);
   /// shapes.csv rows t, x, u, y, P at the given stations.
-  void write_shape(std::ostream& os, double t, const std::vector<double>& x) const;
-  const series::SeriesSolution& solution() const { return *solution_; }
+  void write_shape(std::ostream& os, double t, const std::vector<double>& x);
+  /// The level the elongation from rest oscillates about: the static elongation under the
+  /// largest end force of the run.
+  double static_elongation() const { return static_elongation_; }
+  SeriesKind kind() const { return kind_; }
+  /// "closed-form" or "galerkin".
+  const char* kind_name() const { return kind_ == SeriesKind::closed_form ? "closed-form" : "galerkin"; }
+  /// summary.json fields of the series: solution, terms, and for the Galerkin series its
+  /// tolerance and integration counters.
+  nlohmann::json summary() const;
 
  private:
+  void at(double t);
+
   const Deck& deck_;
-  series::SeriesProblem problem_;
+  SeriesKind kind_;
+  std::optional<series::SeriesProblem> problem_;
   std::unique_ptr<series::SeriesSolution> solution_;
+  std::shared_ptr<const fem::Body> body_;
+  std::unique_ptr<series::GalerkinSeries> galerkin_;
+  double static_elongation_ = 0.0;
 };
 
 }  // namespace vmbeam::app

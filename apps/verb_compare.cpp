@@ -11,7 +11,6 @@
 #include "apps/series_setup.h"
 #include "apps/transient_setup.h"
 #include "apps/verbs.h"
-#include "dynamics/series/quasi_static.h"
 
 namespace vmbeam::app {
 
@@ -24,7 +23,7 @@ nlohmann::json optional_json(const std::optional<double>& v) {
 }  // namespace
 
 int verb_compare(const Deck& deck, const VerbOptions& opt) {
-  const SeriesRun series(deck);  // validates the deck for the series first
+  SeriesRun series(deck);  // validates the deck for the series first
   TransientSetup fe(deck);
   const InterruptGuard interrupts;  // see verb_run.cpp
   OutputFolder folder(opt.output());
@@ -35,7 +34,7 @@ int verb_compare(const Deck& deck, const VerbOptions& opt) {
   h_fe.write(history_header() + "\n");
   h_se.write(history_header() + "\n");
 
-  const double e_static = series::quasi_static_elongation(series.solution().problem());
+  const double e_static = series.static_elongation();
   ElongationTracker tr_fe(e_static), tr_se(e_static);
   SignalPair elong, y_fwd;
   const auto output = [&](const dyn::TransientView& v) {
@@ -62,8 +61,11 @@ int verb_compare(const Deck& deck, const VerbOptions& opt) {
 
   const SignalErrors ee = signal_errors(elong, true);
   nlohmann::json j = fe.summary(stats);
+  const nlohmann::json sj = series.summary();
+  j["series_solution"] = sj["solution"];
   j["series_terms"] = deck.series.terms;
-  j["series_form"] = deck.series.form;
+  j["series_form"] = sj["form"];
+  if (sj.contains("integration")) j["series_integration"] = sj["integration"];
   j["elongation_amplitude"] = ee.amplitude;
   j["elongation_max_rel_error"] = ee.max_rel;
   j["elongation_rms_rel_error"] = ee.rms_rel;
@@ -91,9 +93,14 @@ int verb_compare(const Deck& deck, const VerbOptions& opt) {
     fmt::print("{}\n", j.dump());
     return 0;
   }
-  fmt::print("FE ({} elements, {}, dt {:g}) against the series ({} terms, {} form)\n",
-             fe.body().mesh().element_count(), deck.solver.method, deck.solver.dt, deck.series.terms,
-             deck.series.form);
+  if (series.kind() == SeriesKind::galerkin) {
+    fmt::print("FE ({} elements, {}, dt {:g}) against the Galerkin series ({} axial modes)\n",
+               fe.body().mesh().element_count(), deck.solver.method, deck.solver.dt, deck.series.terms);
+  } else {
+    fmt::print("FE ({} elements, {}, dt {:g}) against the series ({} terms, {} form)\n",
+               fe.body().mesh().element_count(), deck.solver.method, deck.solver.dt, deck.series.terms,
+               deck.series.form);
+  }
   fmt::print("  elongation error: max {:.3e}, rms {:.3e} of the amplitude {:.6g}\n", ee.max_rel,
              ee.rms_rel, ee.amplitude);
   auto show = [&](const char* name, const nlohmann::json& v) {

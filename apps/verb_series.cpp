@@ -1,4 +1,4 @@
-// `vmbeam series`: the paper's closed-form series on the deck, in run's output formats.
+// `vmbeam series`: the series solution of the deck (closed form or Galerkin), in run's output formats.
 #include <fmt/core.h>
 
 #include <nlohmann/json.hpp>
@@ -9,13 +9,12 @@
 #include "apps/output_folder.h"
 #include "apps/series_setup.h"
 #include "apps/verbs.h"
-#include "dynamics/series/quasi_static.h"
 
 namespace vmbeam::app {
 
 int verb_series(const Deck& deck, const VerbOptions& opt) {
   const auto times = output_times(deck);
-  const SeriesRun series(deck);
+  SeriesRun series(deck);
   const fem::Body body = build_body(deck);
   const std::vector<double> stations = body.mesh().x;
 
@@ -27,7 +26,7 @@ int verb_series(const Deck& deck, const VerbOptions& opt) {
   shapes.precision(12);
   history.write(history_header() + "\n");
   shapes.write("t,x,u,y,P\n");
-  const double e_static = series::quasi_static_elongation(series.solution().problem());
+  const double e_static = series.static_elongation();
   ElongationTracker tracker(e_static);
   for (const OutputTime& ot : times) {
     interrupts.throw_if_requested();
@@ -36,11 +35,8 @@ int verb_series(const Deck& deck, const VerbOptions& opt) {
     tracker.add(r.t, r.elongation);
     if (ot.shape) shapes.write([&](std::ostream& os) { series.write_shape(os, ot.t, stations); });
   }
-  nlohmann::json j;
+  nlohmann::json j = series.summary();
   j["deck"] = deck.path;
-  j["form"] = deck.series.form;
-  j["terms"] = deck.series.terms;
-  j["lateral_terms"] = deck.series.lateral_terms;
   j["rows"] = times.size();
   j["static_elongation"] = e_static;
   j["elongation"] = tracker.json();
@@ -52,8 +48,13 @@ int verb_series(const Deck& deck, const VerbOptions& opt) {
   if (opt.json) {
     fmt::print("{}\n", j.dump());
   } else {
-    fmt::print("Series ({} form, {} axial and {} lateral terms) at {} output times\n", deck.series.form,
-               deck.series.terms, deck.series.lateral_terms, times.size());
+    if (series.kind() == SeriesKind::galerkin) {
+      fmt::print("Galerkin series ({} axial and {} lateral modes of the uniform case, tolerance {:g}) at {} output times\n",
+                 deck.series.terms, deck.series.lateral_terms, kGalerkinTolerance, times.size());
+    } else {
+      fmt::print("Series ({} form, {} axial and {} lateral terms) at {} output times\n", deck.series.form,
+                 deck.series.terms, deck.series.lateral_terms, times.size());
+    }
     print_periods(j["elongation"]);
     fmt::print("  wrote {}/history.csv, shapes.csv, summary.json\n", folder.path());
   }

@@ -68,11 +68,15 @@ void FieldSystem::set_relieved_force(const Eigen::VectorXd& f_ext) {
 }
 
 void FieldSystem::remove_rigid(const Eigen::VectorXd& w, Eigen::VectorXd& elastic) const {
+  remove_rigid(w, elastic, rigid_scratch_);
+}
+
+void FieldSystem::remove_rigid(const Eigen::VectorXd& w, Eigen::VectorXd& elastic, Eigen::VectorXd& rigid) const {
   ensure_projection();
-  rigid_scratch_.noalias() = MR_.transpose() * w;
-  G_ldlt_.solveInPlace(rigid_scratch_);
+  rigid.noalias() = MR_.transpose() * w;
+  G_ldlt_.solveInPlace(rigid);
   elastic = w;
-  elastic.noalias() -= rigid_.vectors * rigid_scratch_;
+  elastic.noalias() -= rigid_.vectors * rigid;
 }
 
 double FieldSystem::highest_frequency() const {

@@ -35,6 +35,10 @@ class FieldSystem : public SecondOrderSystem {
   /// the M(t) inner product, i.e. measured from the mean axes (paper: int m phi = 0,
   /// int m x psi = 0), which for a burning non-uniform grain move relative to the case.
   void remove_rigid(const Eigen::VectorXd& w, Eigen::VectorXd& elastic) const;
+  /// The same, also writing the rigid coordinates c = (R^T M R)^{-1} R^T M w that were
+  /// removed (w = R c + elastic; sized like R's columns): for the axial field c is the
+  /// m-weighted mean displacement (1/M) int m w dx.
+  void remove_rigid(const Eigen::VectorXd& w, Eigen::VectorXd& elastic, Eigen::VectorXd& rigid) const;
 
  protected:
   /// Refills M(t) (and C = dM/dt with the mass-rate term) and the rigid-body projection.

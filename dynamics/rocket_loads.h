@@ -19,7 +19,10 @@ struct LoadState {
 };
 
 /// Couples the fluid model to the grain: the nozzle mass flow is what the grain burns,
-/// -dM/dt (continuity, 4.1 at the nozzle end), so one source drives both.
+/// Mdot(-L/2) = -int m_t dx (continuity, 4.1 at the nozzle end), taken from the same
+/// bore profile fem::QuasiStaticAxialForce::mass_flow that the pipe-flow term uses along
+/// the body, so one source drives both (and the loads' flow is that profile's at -L/2 to
+/// round-off, whatever the grain's distribution).
 class RocketLoads {
  public:
   RocketLoads(const fem::Body& body, fluid::FlowModel flow);
@@ -28,8 +31,8 @@ class RocketLoads {
   const fluid::FlowModel& flow() const { return flow_; }
 
  private:
-  const fem::Body& body_;
   fluid::FlowModel flow_;
+  fem::QuasiStaticAxialForce nozzle_;  // the bore's mass flow at the nozzle end, x = -L/2
 };
 
 }  // namespace vmbeam::dyn

@@ -17,6 +17,13 @@ double quadratic(const SparseMatrix& A, const Eigen::VectorXd& w, Eigen::VectorX
   return 0.5 * w.dot(scratch);
 }
 
+// The axial displacement of the bar elements at body coordinate x (linear in each element).
+double displacement_at(const fem::Mesh& mesh, const Eigen::VectorXd& u, double x) {
+  const auto& el = mesh.elements[mesh.locate(x)];
+  const double s = (x - mesh.x[el.n0]) / (mesh.x[el.n1] - mesh.x[el.n0]);
+  return (1.0 - s) * u[el.n0] + s * u[el.n1];
+}
+
 }  // namespace
 
 double StepSchedule::at(double t) const {
@@ -61,9 +68,14 @@ TransientStats run_transient(AxialSystem& axial, LateralSystem& lateral, const E
 
   TransientStats stats;
   stats.dt_min = std::numeric_limits<double>::infinity();
+  // The rigid coordinates of the axial field: the integrators' frame has int m u_tt = 0
+  // (the loads are relieved), not int m u = 0, so for a non-uniform burn its origin drifts
+  // from the mean axes' by c(t) = (1/M) int m u dx (docs/moving_mass.md Sec. 3).
+  Eigen::VectorXd c_u(axial.rigid().vectors.cols()), c_v(axial.rigid().vectors.cols());
+  RigidState reported;
   auto observe = [&](double t, long step, bool shape) {
-    axial.remove_rigid(ia->u(), u_el);
-    axial.remove_rigid(ia->v(), v_el);
+    axial.remove_rigid(ia->u(), u_el, c_u);
+    axial.remove_rigid(ia->v(), v_el, c_v);
     lateral.remove_rigid(il->u(), y_el);
     lateral.remove_rigid(il->v(), w_el);
     axial.element_forces(ia->u(), P);
@@ -71,7 +83,12 @@ TransientStats run_transient(AxialSystem& axial, LateralSystem& lateral, const E
     view.t = t;
     view.step = step;
     view.shape = shape;
-    view.rigid = &rigid;
+    reported.X = rigid.X + c_u[0];
+    reported.Xdot = rigid.Xdot + c_v[0];
+    reported.Xddot = rigid.Xddot;
+    view.rigid = &reported;
+    view.mass_centre = mass_centre(axial.matrices().body(), t);
+    view.x_cm = view.mass_centre.x - displacement_at(axial.matrices().body().mesh(), u_el, 0.0);
     view.loads = &axial.loads();
     view.mass_total = axial.total_mass();
     view.axial = &axial;

@@ -52,7 +52,18 @@ struct TransientView {
   double t = 0.0;
   long step = 0;
   bool shape = false;  ///< this output time is one of the requested shape times
+  /// The rigid motion of the mean axes (docs/moving_mass.md): X = (1/M) int m w dx, Xdot =
+  /// (1/M) int m w_t dx, the m-weighted means of the absolute axial displacement and velocity
+  /// of the material present at t, and Xddot = T/M - g sin theta (5.8). A case point x moves
+  /// by X + u(x); for a uniform burn of a body without case or point masses X is the rigid
+  /// solution of (5.8) itself.
   const RigidState* rigid = nullptr;
+  /// The centre of mass of the undeformed body in case coordinates, S/M, and its rate.
+  MassCentre mass_centre;
+  /// The centre of mass measured from the case's geometric centre (x = 0) in the deformed
+  /// body: S/M - u(0) (the mean-axis condition int m u = 0 puts the elastic part of the
+  /// centre of mass at the mean axes' origin, docs/moving_mass.md Sec. 4).
+  double x_cm = 0.0;
   const LoadState* loads = nullptr;
   double mass_total = 0.0;
   const AxialSystem* axial = nullptr;

@@ -1,5 +1,6 @@
 # vmbeam_series: the closed-form series solution of the paper's Sec. V (uniform free-free body,
-# step end loads). Plain parameters in, numbers out: knows nothing of finite elements.
+# step end loads), and the Galerkin series on the same modes for a non-uniform grain. Plain
+# parameters in, numbers out: knows nothing of finite elements.
 add_library(vmbeam_series
   series_problem.cpp
   quadrature.cpp
@@ -13,6 +14,8 @@ add_library(vmbeam_series
   frobenius.cpp
   modal_integration.cpp
   series_solution.cpp
+  dormand_prince.cpp
+  galerkin_series.cpp
 )
 target_include_directories(vmbeam_series PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vmbeam_series PUBLIC vmbeam_numerics Eigen3::Eigen PRIVATE vmbeam_warnings)

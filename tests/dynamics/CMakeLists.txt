@@ -8,3 +8,13 @@ vmbeam_add_test(dynamics_rocket_tests LABEL verification
 vmbeam_add_test(dynamics_transient_options_tests LABEL verification
   SOURCES test_transient_options.cpp
   LIBS vmbeam_dynamics)
+
+# The moving centre of mass and the mass balance of a non-uniform burn (docs/moving_mass.md).
+vmbeam_add_test(dynamics_moving_mass_tests LABEL verification
+  SOURCES test_moving_mass.cpp test_mass_balance.cpp
+  LIBS vmbeam_dynamics)
+
+# The FE transient against the Galerkin series on a tapered body: orders in mesh and step.
+vmbeam_add_test(dynamics_fe_galerkin_tests LABEL verification
+  SOURCES test_fe_galerkin.cpp
+  LIBS vmbeam_dynamics)
