@@ -1,12 +1,18 @@
 # vmbeam_fem: mesh, sections, grain, element kernels, assembly and frozen-time modal analysis.
 add_library(vmbeam_fem
   grain.cpp
+  table_grain.cpp
+  tapered_grain.cpp
+  end_burner_grain.cpp
   mesh.cpp
   body.cpp
   element_kernels.cpp
   assembler.cpp
   structural_matrices.cpp
   rigid_modes.cpp
+  banded_qr.cpp
+  square_root_pencil.cpp
+  square_root_shift_invert.cpp
   cholmod_shift_invert.cpp
   modal_analysis.cpp
   quasi_static_force.cpp

@@ -1,6 +1,27 @@
 vmbeam_add_test(fem_unit_tests LABEL unit
-  SOURCES test_mass_matrices.cpp
+  SOURCES test_mass_matrices.cpp test_modal_checks.cpp test_mode_shapes.cpp
   LIBS vmbeam_fem)
 vmbeam_add_test(fem_verification_tests LABEL verification
   SOURCES test_frequencies.cpp
   LIBS vmbeam_fem)
+
+# The table, tapered and end-burner grains against hand integration and closed forms.
+vmbeam_add_test(fem_grain_tests LABEL verification
+  SOURCES test_grain_kinds.cpp
+  LIBS vmbeam_fem)
+
+# Counts malloc calls inside time steps with non-uniform grains (malloc interposed in this
+# executable only, as tests/dynamics/integrators does).
+vmbeam_add_test(fem_grain_allocation_tests LABEL unit
+  SOURCES test_grain_no_allocation.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_malloc.cpp
+  LIBS vmbeam_dynamics)
+set_target_properties(fem_grain_allocation_tests PROPERTIES ENABLE_EXPORTS ON)
+# The paper body's frequencies up to 1e5 elements against exact values; the prestress comes
+# from dynamics::lateral_prestress, as `vmbeam modes` computes it.
+vmbeam_add_test(fem_modal_accuracy_tests LABEL verification
+  SOURCES test_modal_accuracy.cpp
+  LIBS vmbeam_fem vmbeam_dynamics)
+# The modal checks through the program's own wiring (initial shape, deck keys).
+vmbeam_add_test(fem_modes_in_app_tests LABEL unit
+  SOURCES test_modes_in_app.cpp
+  LIBS vmbeam_app)
