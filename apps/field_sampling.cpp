@@ -36,8 +36,8 @@ double lateral_at(const fem::Mesh& mesh, const Eigen::VectorXd& y, double x) {
 }
 
 std::string history_header() {
-  return "t,mass_total,x_cm,X,Xdot,Xddot,thrust,pressure,u_aft,u_mid,u_fwd,elongation,y_aft,y_mid,y_fwd,"
-         "P_aft,P_mid,P_fwd,energy";
+  return "t,mass_total,X,Xdot,Xddot,thrust,pressure,u_aft,u_mid,u_fwd,elongation,y_aft,y_mid,y_fwd,"
+         "P_aft,P_mid,P_fwd,energy,x_cm";
 }
 
 HistoryRow sample_history(const dyn::TransientView& v) {
@@ -67,9 +67,9 @@ HistoryRow sample_history(const dyn::TransientView& v) {
 }
 
 void write_history_row(std::ostream& os, const HistoryRow& r) {
-  const double vals[] = {r.t, r.mass_total, r.x_cm, r.X, r.Xdot, r.Xddot, r.thrust, r.pressure,
+  const double vals[] = {r.t, r.mass_total, r.X, r.Xdot, r.Xddot, r.thrust, r.pressure,
                          r.u_aft, r.u_mid, r.u_fwd, r.elongation, r.y_aft, r.y_mid, r.y_fwd,
-                         r.P_aft, r.P_mid, r.P_fwd, r.energy};
+                         r.P_aft, r.P_mid, r.P_fwd, r.energy, r.x_cm};
   for (std::size_t i = 0; i < std::size(vals); ++i) os << (i ? "," : "") << vals[i];
   os << '\n';
 }

@@ -12,11 +12,12 @@ namespace vmbeam::app {
 
 /// One history.csv row (README documents the columns).
 struct HistoryRow {
-  double t, mass_total, x_cm, X, Xdot, Xddot, thrust, pressure;
+  double t, mass_total, X, Xdot, Xddot, thrust, pressure;
   double u_aft, u_mid, u_fwd, elongation;
   double y_aft, y_mid, y_fwd;
   double P_aft, P_mid, P_fwd;
   double energy;
+  double x_cm;  ///< centre of mass from the case's geometric centre, deformed body
 };
 
 std::string history_header();

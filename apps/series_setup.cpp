@@ -40,6 +40,55 @@ bool paper_body(const Deck& deck, const fem::Body& body) {
 
 }  // namespace
 
+std::vector<double> galerkin_breakpoints(const Deck& deck, const fem::Body& body) {
+  // The pieces on which each segment's grain is smooth at time t (fem::for_each_smooth_piece).
+  auto inner = [&](std::size_t k, double t) {
+    const SegmentSpec& s = deck.segments[k];
+    std::vector<double> b;
+    fem::for_each_smooth_piece(body.segment_grain(static_cast<int>(k)), s.x_aft, s.x_fwd, t, [&](double, double e) {
+      if (e < s.x_fwd) b.push_back(e);
+    });
+    return b;
+  };
+  std::vector<double> all;
+  for (std::size_t k = 0; k < deck.segments.size(); ++k) {
+    const std::vector<double> b0 = inner(k, 0.0);
+    // 256 samples of [0, t_end]: a burning front (end-burner, or a tapered grain after its
+    // first burnout) moves; a table's x entries stay.
+    for (int j = 1; j <= 256; ++j) {
+      const double t = deck.solver.t_end * j / 256.0;
+      if (inner(k, t) != b0) {
+        throw InputError(deck.segments[k].grain.key + ".kind", std::string(option_name(deck.segments[k].grain.kind)),
+                         "has a breakpoint that moves along the body by t = " + format_value(t) +
+                             " (a burning front); the Galerkin series integrates its modal matrices on panels fixed "
+                             "in time: use run, or end solver.t_end before the front moves");
+      }
+    }
+    if (k > 0) all.push_back(deck.segments[k].x_aft);
+    all.insert(all.end(), b0.begin(), b0.end());
+  }
+  return all;
+}
+
+series::GalerkinProblem galerkin_problem(const Deck& deck, const fem::Body& body) {
+  const SegmentSpec& s0 = deck.segments.front();
+  series::GalerkinProblem p;
+  p.L = deck.length();
+  p.EA = s0.E * s0.area;
+  p.EI = s0.E * s0.I;
+  const fem::Body* b = &body;
+  p.mass = [b](double x, double t) { return b->line_mass(b->mesh().locate(x), x, t); };
+  p.breakpoints = galerkin_breakpoints(deck, body);
+  const fluid::FlowModel flow = deck.flow.model;
+  p.ends = [flow](double t) { return flow.end_forces(t, 0.0); };  // no gimbal: no jet term
+  p.gravity_axial = deck.flight.gravity * std::sin(deck.flight.theta0_deg * std::numbers::pi / 180.0);
+  p.n_axial = deck.series.terms;
+  p.n_lateral = deck.series.lateral_terms;
+  p.rtol = kGalerkinTolerance;
+  p.t_end = deck.solver.t_end;
+  return p;
+}
+
 SeriesKind series_kind(const Deck& deck) {
   if (!deck.point_masses.empty()) {
     throw InputError("point_mass", "", "the series solutions (paper Sec. V and its Galerkin extension) have no point masses");
@@ -170,22 +219,7 @@ SeriesRun::SeriesRun(const Deck& deck) : deck_(deck), kind_(series_kind(deck)) {
                      "fewer than initial.lateral_mode = " + std::to_string(deck.initial.lateral_mode));
   }
   body_ = std::make_shared<const fem::Body>(build_body(deck));
-  const SegmentSpec& s0 = deck.segments.front();
-  series::GalerkinProblem p;
-  p.L = deck.length();
-  p.EA = s0.E * s0.area;
-  p.EI = s0.E * s0.I;
-  const fem::Body* body = body_.get();
-  p.mass = [body](double x, double t) { return body->line_mass(body->mesh().locate(x), x, t); };
-  double x = -0.5 * p.L;
-  for (std::size_t k = 0; k + 1 < deck.segments.size(); ++k) p.breakpoints.push_back(x += deck.segments[k].length);
-  const fluid::FlowModel flow = deck.flow.model;
-  p.ends = [flow](double t) { return flow.end_forces(t, 0.0); };  // no gimbal: no jet term
-  p.gravity_axial = deck.flight.gravity * std::sin(deck.flight.theta0_deg * std::numbers::pi / 180.0);
-  p.n_axial = deck.series.terms;
-  p.n_lateral = deck.series.lateral_terms;
-  p.rtol = kGalerkinTolerance;
-  p.t_end = deck.solver.t_end;
+  const series::GalerkinProblem p = galerkin_problem(deck, *body_);
   series::GalerkinInitial ic;
   try {
     if (deck.initial.lateral_mode > 0) {

@@ -32,6 +32,16 @@ SeriesKind series_kind(const Deck& deck);
 /// The paper's closed-form problem of a deck whose series_kind is closed_form.
 series::SeriesProblem series_problem(const Deck& deck);
 
+/// The body coordinates where m(x, t) of the deck's body is not smooth and stays so over
+/// [0, solver.t_end]: segment junctions and the grains' fixed breakpoints (a table's x
+/// entries). An InputError naming `<grain>.kind` when a breakpoint moves (a burning front).
+std::vector<double> galerkin_breakpoints(const Deck& deck, const fem::Body& body);
+
+/// The Galerkin problem of a deck (any series_kind): the case section of the first segment,
+/// m(x, t) of `body` (which must outlive the problem), the flow's end forces without gimbal,
+/// series.terms and series.lateral_terms, tolerance kGalerkinTolerance.
+series::GalerkinProblem galerkin_problem(const Deck& deck, const fem::Body& body);
+
 /// The output times `run` would write: every output.every-th step of solver.dt up to
 /// solver.t_end (and the last), flagged where a shape is requested.
 struct OutputTime {

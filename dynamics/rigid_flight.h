@@ -27,15 +27,9 @@ double rigid_acceleration(double thrust, double mass_total, double g, double the
 /// so Xddot is smooth and the rule is second-order).
 RigidState advance_rigid(const RigidState& s, double Xddot_new, double dt);
 
-/// The centre of mass of the undeformed body in case coordinates, x_cm = S(t) / M(t)
-/// (S = int m x dx + sum m_p x_p, M = int m dx + sum m_p), and its rate
-/// x_cm' = (S' - x_cm M') / M with M' = int m_t dx and S' = int m_t x dx.
-struct MassCentre {
-  double x = 0.0;
-  double xdot = 0.0;
-};
-
-/// x_cm and x_cm' at time t by Gauss quadrature with `quadrature_points` per element.
-MassCentre mass_centre(const fem::Body& body, double t, int quadrature_points = 8);
+/// The centre of mass of the undeformed body in case coordinates, S(t) / M(t) from
+/// fem::Body::mass_moments (line mass split at the grains' breakpoints, point masses
+/// included): where the mass present at t sits in the case, measured from x = 0.
+double mass_centre(const fem::Body& body, double t);
 
 }  // namespace vmbeam::dyn

@@ -87,8 +87,7 @@ TransientStats run_transient(AxialSystem& axial, LateralSystem& lateral, const E
     reported.Xdot = rigid.Xdot + c_v[0];
     reported.Xddot = rigid.Xddot;
     view.rigid = &reported;
-    view.mass_centre = mass_centre(axial.matrices().body(), t);
-    view.x_cm = view.mass_centre.x - displacement_at(axial.matrices().body().mesh(), u_el, 0.0);
+    view.x_cm = mass_centre(axial.matrices().body(), t) - displacement_at(axial.matrices().body().mesh(), u_el, 0.0);
     view.loads = &axial.loads();
     view.mass_total = axial.total_mass();
     view.axial = &axial;

@@ -58,8 +58,6 @@ struct TransientView {
   /// by X + u(x); for a uniform burn of a body without case or point masses X is the rigid
   /// solution of (5.8) itself.
   const RigidState* rigid = nullptr;
-  /// The centre of mass of the undeformed body in case coordinates, S/M, and its rate.
-  MassCentre mass_centre;
   /// The centre of mass measured from the case's geometric centre (x = 0) in the deformed
   /// body: S/M - u(0) (the mean-axis condition int m u = 0 puts the elastic part of the
   /// centre of mass at the mean axes' origin, docs/moving_mass.md Sec. 4).

@@ -14,7 +14,7 @@ vmbeam_add_test(dynamics_moving_mass_tests LABEL verification
   SOURCES test_moving_mass.cpp test_mass_balance.cpp
   LIBS vmbeam_dynamics)
 
-# The FE transient against the Galerkin series on a tapered body: orders in mesh and step.
+# The FE transient against the Galerkin series on meshes/tapered.toml: orders in mesh and step.
 vmbeam_add_test(dynamics_fe_galerkin_tests LABEL verification
   SOURCES test_fe_galerkin.cpp
-  LIBS vmbeam_dynamics)
+  LIBS vmbeam_app)

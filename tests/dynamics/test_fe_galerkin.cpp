@@ -1,52 +1,47 @@
-// The FE transient against the Galerkin series on a tapered burning body: observed orders in
-// mesh and in step (docs/series.md Sec. 11), and the rigid motion of the mean axes.
+// The FE transient against the Galerkin series on meshes/tapered.toml: observed orders in mesh
+// and in step (docs/series.md Sec. 11), and the rigid motion of the mean axes.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <string>
 #include <vector>
 
+#include "apps/deck.h"
+#include "apps/model_builder.h"
+#include "apps/series_setup.h"
 #include "dynamics/integrators/make_integrator.h"
 #include "dynamics/rocket_transient.h"
 #include "dynamics/series/galerkin_series.h"
-#include "fluid/pressure_history.h"
 #include "numerics/gauss_legendre.h"
-#include "taper_grain.h"
 
 using namespace vmbeam;
 
 namespace {
 
-// The paper's case section and loads (Sec. 5.3: L = 100 in, EA = 30e6 x 7.53 lb, p = 2000 psi,
-// A_F = 36.4 in^2, A_T = 18.2 in^2, k_N = 0.236) with a case mass of 0.002 and a grain tapering
-// from 0.015 aft to 0.009 forward (lb s^2/in^2) that burns out in 0.05 s: m = 0.017 - 6e-5 x at
-// ignition, and 6 % of the mass burns during the 3 ms compared.
-constexpr double kL = 100.0, kCase = 0.002, kA = 0.012, kB = -6e-5, kTb = 0.05, kEA = 30e6 * 7.53;
+// The tapered deck (meshes/tapered.toml): the paper's case section (L = 100 in, EA = 30e6 x
+// 7.53 lb) with case mass 0.001 and a grain from 0.014 aft to 0.006 forward (lb s^2/in^2), so
+// m(x, 0) = 0.011 - 8e-5 x; its points burn out between 2.5 s (aft) and 3 s (forward), the
+// paper's end forces (p = 2000 psi, A_F = 36.4 in^2, A_T = 18.2 in^2, k_N = 0.236).
+constexpr double kL = 100.0, kAlpha = 0.011, kBeta = -8e-5, kEA = 30e6 * 7.53;
+const std::string kDeck = "meshes/tapered.toml";
 
-fluid::FlowModel paper_flow() {
-  fluid::FlowModel f;
-  f.pressure = std::make_shared<fluid::ConstantPressure>(2000.0);
-  f.nozzle = {36.4, 18.2};
-  f.validate();
-  return f;
-}
-
-const double kFf = 2000.0 * 36.4, kFa = 0.236 * 2000.0 * 36.4 * 0.5, kT = kFf - kFa;
+app::Deck tapered(int elements) { return app::load_deck(kDeck, {"mesh.elements=" + std::to_string(elements)}); }
 
 // The quasi-static displacement at t = 0 with u_s(-L/2) = 0: EA u_s' = F_a + (T/M) int m, for
-// m = alpha + b x, integrated by hand.
-double static_displacement(double x) {
-  const double al = kCase + kA, M = al * kL, xi = x + 0.5 * kL;
-  const double I = al * xi * xi / 2.0 + kB * ((x * x * x + kL * kL * kL / 8.0) / 3.0 - (kL * kL / 4.0) * xi) / 2.0;
-  return (kFa * xi + kT / M * I) / kEA;
+// m = alpha + beta x, integrated by hand.
+double static_displacement(double x, const numerics::EndForces& e) {
+  const double M = kAlpha * kL, xi = x + 0.5 * kL;
+  const double I = kAlpha * xi * xi / 2.0 + kBeta * ((x * x * x + kL * kL * kL / 8.0) / 3.0 - (kL * kL / 4.0) * xi) / 2.0;
+  return (e.nozzle * xi + e.thrust() / M * I) / kEA;
 }
 
 // A smooth start: the static field plus 5e-3 in of the first rod mode, at rest. The data are
 // compatible with the natural end conditions (EA u' = F at the ends), so the solution has no
 // stress-wave fronts, and both methods converge at their asymptotic rates.
-double initial_displacement(double x) {
-  return static_displacement(x) + 5e-3 * std::cos(std::numbers::pi * (x + 0.5 * kL) / kL);
+double initial_displacement(double x, const numerics::EndForces& e) {
+  return static_displacement(x, e) + 5e-3 * std::cos(std::numbers::pi * (x + 0.5 * kL) / kL);
 }
 
 // Elongation compared at 30 times, every 0.1 ms to 3 ms (two first-mode periods).
@@ -56,27 +51,18 @@ std::vector<double> times() {
   return t;
 }
 
-series::GalerkinProblem galerkin_problem(int modes, double t_end) {
-  series::GalerkinProblem p;
-  p.L = kL;
-  p.EA = kEA;
-  p.EI = 30e6 * 10.48;
-  p.mass = [](double x, double t) { return kCase + (kA + kB * x) * (1.0 - t / kTb); };
-  numerics::EndForces e;
-  e.forward = kFf;
-  e.nozzle = kFa;
-  p.ends = [e](double) { return e; };
+// The Galerkin elongation from the smooth start, the problem wired by app::galerkin_problem
+// as `vmbeam series` wires it: q_i = int m_ref u0 phi_i, the expansion of u0 in the
+// m_ref-orthonormal basis (the modes are complete, the rigid translation included).
+std::vector<double> galerkin_elongation(int modes) {
+  const app::Deck deck = tapered(10);
+  const fem::Body body = app::build_body(deck);
+  series::GalerkinProblem p = app::galerkin_problem(deck, body);
   p.n_axial = modes;
   p.n_lateral = 0;
   p.rtol = 1e-12;
-  p.t_end = t_end;
-  return p;
-}
-
-// The Galerkin elongation from the smooth start: q_i = int m_ref u0 phi_i, the expansion of u0
-// in the m_ref-orthonormal basis (the modes are complete, the rigid translation included).
-std::vector<double> galerkin_elongation(int modes) {
-  const series::GalerkinProblem p = galerkin_problem(modes, 0.003);
+  p.t_end = 0.003;
+  const numerics::EndForces e0 = p.ends(0.0);
   const series::GalerkinSeries basis(p);
   const series::AxialModes& am = basis.axial_modes();
   series::GalerkinInitial ic;
@@ -86,7 +72,7 @@ std::vector<double> galerkin_elongation(int modes) {
     const double a = -0.5 * kL + kL * k / 2000.0, b = a + kL / 2000.0;
     for (int j = 0; j < r.size(); ++j) {
       const double x = 0.5 * (a + b) + 0.5 * (b - a) * r.points[j];
-      const double w = 0.5 * (b - a) * r.weights[j] * am.m0() * initial_displacement(x);
+      const double w = 0.5 * (b - a) * r.weights[j] * am.m0() * initial_displacement(x, e0);
       ic.q[0] += w / std::sqrt(am.m0() * kL);
       for (int i = 1; i <= modes; ++i) ic.q[i] += w * am.phi(i, x);
     }
@@ -100,16 +86,17 @@ std::vector<double> galerkin_elongation(int modes) {
   return e;
 }
 
-// The FE elongation (linear bars, consistent mass, Newmark average acceleration) from the
-// nodal values of the same start.
+// The FE elongation (linear bars, consistent mass, Newmark average acceleration) on the deck's
+// body and loads, from the nodal values of the same start.
 std::vector<double> fe_elongation(int elements, double dt) {
-  fem::Section s{30e6, 7.53, 10.48, kCase};
-  const fem::Body body(fem::make_mesh({{kL, elements, 1.0}}), {s}, {std::make_shared<test::TaperGrain>(kA, kB, kTb)}, {});
-  const dyn::RocketLoads loads(body, paper_flow());
+  const app::Deck deck = tapered(elements);
+  const fem::Body body = app::build_body(deck);
+  const dyn::RocketLoads loads(body, deck.flow.model);
   dyn::AxialSystem axial(body, fem::MassScheme::consistent, 5, loads, false);
   auto ia = dyn::make_integrator(dyn::Method::newmark, axial);
+  const numerics::EndForces e0 = loads.at(0.0).ends;
   Eigen::VectorXd u0(axial.size());
-  for (int i = 0; i < body.mesh().node_count(); ++i) u0[i] = initial_displacement(body.mesh().x[i]);
+  for (int i = 0; i < body.mesh().node_count(); ++i) u0[i] = initial_displacement(body.mesh().x[i], e0);
   ia->initialize(0.0, u0, Eigen::VectorXd::Zero(axial.size()));
   std::vector<double> e;
   double t = 0.0;
@@ -182,29 +169,43 @@ TEST_F(FeAgainstGalerkin, ObservedOrderInStep) {
 // mean-axis drift c(t), over 4e-5 in at the end: the drift is physics both methods carry
 // (docs/moving_mass.md Sec. 3), not a discretization error.
 TEST(FeAgainstGalerkinRigid, MeanAxesMoveAlikeInBothMethods) {
-  fem::Section s{30e6, 7.53, 10.48, kCase};
-  const fem::Body body(fem::make_mesh({{kL, 100, 1.0}}), {s}, {std::make_shared<test::TaperGrain>(kA, kB, kTb)}, {});
-  const dyn::RocketLoads loads(body, paper_flow());
+  const app::Deck deck = tapered(100);
+  const fem::Body body = app::build_body(deck);
+  const dyn::RocketLoads loads(body, deck.flow.model);
   dyn::AxialSystem axial(body, fem::MassScheme::consistent, 5, loads, false);
   dyn::LateralSystem lateral(body, fem::MassScheme::consistent, 5, loads, {}, false);
   dyn::TransientOptions opt;
   opt.step.dt = 1e-6;
   opt.t_end = 0.01;
   opt.output_every = 1000;
-  series::GalerkinProblem p = galerkin_problem(20, 0.01);
+  series::GalerkinProblem p = app::galerkin_problem(deck, body);
+  p.n_axial = 20;
+  p.n_lateral = 0;
+  p.gravity_axial = 0.0;
   p.rtol = 1e-10;
+  p.t_end = 0.01;
   series::GalerkinSeries g(p);
+  const double T = p.ends(0.0).thrust();
   double last_drift = 0.0;
   dyn::run_transient(axial, lateral, Eigen::VectorXd::Zero(lateral.size()), opt, [&](const dyn::TransientView& v) {
     g.advance_to(v.t);
     EXPECT_NEAR(v.rigid->X, g.X(), 1e-8) << v.t;
     EXPECT_NEAR(v.rigid->Xdot, g.Xdot(), 1e-5) << v.t;
     EXPECT_NEAR(v.rigid->Xddot, g.Xddot(), 1e-9 * std::abs(g.Xddot())) << v.t;
+    // M(s) of the deck's grain by the midpoint rule in the fraction sigma = (x + L/2) / L.
+    auto M_of = [](double s_k) {
+      double M = 0.001 * kL;
+      for (int j = 0; j < 1000; ++j) {
+        const double sigma = (j + 0.5) / 1000.0;
+        M += (0.014 - 0.008 * sigma) * std::max(1.0 - s_k / (2.5 + 0.5 * sigma), 0.0) * kL / 1000.0;
+      }
+      return M;
+    };
     double X_frame = 0.0;
-    const int K = 20000;
+    const int K = 2000;
     for (int k = 0; k < K; ++k) {
       const double s_k = v.t * (k + 0.5) / K;
-      X_frame += (v.t - s_k) * kT / ((kCase + kA * (1.0 - s_k / kTb)) * kL) * v.t / K;
+      X_frame += (v.t - s_k) * T / M_of(s_k) * v.t / K;
     }
     last_drift = g.X() - X_frame;
   });

@@ -9,7 +9,7 @@
 #include "dynamics/integrators/make_integrator.h"
 #include "dynamics/rocket_transient.h"
 #include "fluid/pressure_history.h"
-#include "taper_grain.h"
+#include "fem/tapered_grain.h"
 
 using namespace vmbeam;
 
@@ -23,7 +23,8 @@ constexpr double kL = 100.0, kCase = 0.002, kA = 0.012, kB = -6e-5, kTb = 0.05;
 fem::Body taper_body(int elements) {
   fem::Section s{30e6, 7.53, 10.48, kCase};
   return fem::Body(fem::make_mesh({{kL, elements, 1.0}}), {s},
-                   {std::make_shared<test::TaperGrain>(kA, kB, kTb)}, {});
+                   {std::make_shared<fem::TaperedGrain>(-0.5 * kL, 0.5 * kL, kA - 0.5 * kL * kB, kA + 0.5 * kL * kB, kTb, kTb)},
+                   {});
 }
 
 fluid::FlowModel paper_flow() {
@@ -34,14 +35,14 @@ fluid::FlowModel paper_flow() {
   return f;
 }
 
-// Hand integration of the taper: with s = 1 - t/t_b, M = (c + a s) L, S = int (c + (a + b x) s) x
-// = b s L^3 / 12; M' = -a L / t_b, S' = -b L^3 / (12 t_b).
+// Hand integration of the taper m = c + (a + b x) s with s = 1 - t/t_b: M = (c + a s) L and
+// S = int (c + (a + b x) s) x dx = b s L^3 / 12.
 struct HandMoments {
-  double M, S, M_t, S_t;
+  double M, S;
 };
 HandMoments hand(double t) {
-  const double s = 1.0 - t / kTb;
-  return {(kCase + kA * s) * kL, kB * s * kL * kL * kL / 12.0, -kA * kL / kTb, -kB * kL * kL * kL / (12.0 * kTb)};
+  const double s = std::max(1.0 - t / kTb, 0.0);
+  return {(kCase + kA * s) * kL, kB * s * kL * kL * kL / 12.0};
 }
 
 double at_centre(const fem::Mesh& mesh, const Eigen::VectorXd& u) {
@@ -52,23 +53,22 @@ double at_centre(const fem::Mesh& mesh, const Eigen::VectorXd& u) {
 
 }  // namespace
 
-// x_cm = S/M and its rate x_cm' = (S' - x_cm M')/M against the hand integration of the taper,
-// to round-off (the Gauss rule integrates the linear line mass exactly): 1e-12 of L and of
-// L / t_b. The centre of mass starts 3.57 in aft of the middle and moves forward through the
-// case to x = 0 at burnout, where only the uniform case is left.
+// The centre of mass S/M against the hand integration of the taper, to round-off (the Gauss
+// rule integrates the linear line mass exactly): 1e-12 of L. It starts 3.57 in aft of the
+// middle and moves forward through the case to x = 0 at burnout, where only the uniform case
+// is left: the heavy aft end burns fastest.
 TEST(MovingMass, CentreOfMassOfATaperAgainstHandIntegration) {
   const fem::Body body = taper_body(20);
-  for (double t : {0.0, 0.01, 0.03, 0.049}) {
+  double last = -kL;
+  for (double t : {0.0, 0.01, 0.03, 0.049, kTb}) {
     const HandMoments h = hand(t);
-    const double x = h.S / h.M;
-    const double xdot = (h.S_t - x * h.M_t) / h.M;
-    const dyn::MassCentre c = dyn::mass_centre(body, t);
-    EXPECT_NEAR(c.x, x, 1e-12 * kL) << t;
-    EXPECT_NEAR(c.xdot, xdot, 1e-12 * kL / kTb) << t;
-    EXPECT_GT(c.xdot, 0.0) << t;  // the heavy aft end burns fastest: the centre moves forward
+    const double x = dyn::mass_centre(body, t);
+    EXPECT_NEAR(x, h.S / h.M, 1e-12 * kL) << t;
+    EXPECT_GT(x, last) << t;
+    last = x;
   }
-  EXPECT_NEAR(dyn::mass_centre(body, 0.0).x, -5.0 / 1.4, 1e-12 * kL);
-  EXPECT_NEAR(dyn::mass_centre(body, kTb).x, 0.0, 1e-12 * kL);
+  EXPECT_NEAR(dyn::mass_centre(body, 0.0), -5.0 / 1.4, 1e-12 * kL);
+  EXPECT_NEAR(dyn::mass_centre(body, kTb), 0.0, 1e-12 * kL);
 }
 
 // history's x_cm is the centre of mass measured from the case's geometric centre in the
@@ -89,7 +89,6 @@ TEST(MovingMass, CentreOfMassColumnIncludesTheElasticDisplacement) {
     const HandMoments h = hand(v.t);
     const double u0 = at_centre(body.mesh(), *v.u);
     EXPECT_NEAR(v.x_cm, h.S / h.M - u0, 1e-12) << v.t;
-    EXPECT_NEAR(v.mass_centre.x, h.S / h.M, 1e-12 * kL) << v.t;
     largest_u0 = std::max(largest_u0, std::abs(u0));
     ++checks;
   });
