@@ -8,6 +8,7 @@
 #include "apps/input_error.h"
 #include "apps/model_builder.h"
 #include "apps/transient_setup.h"
+#include "dynamics/rigid_flight.h"
 #include "dynamics/series/quasi_static.h"
 #include "fem/grain.h"
 #include "fluid/pressure_history.h"
@@ -281,7 +282,9 @@ HistoryRow SeriesRun::row(double t) {
     r.P_aft = s.P(-L2);
     r.P_mid = s.P(0.0);
     r.P_fwd = s.P(L2);
-    r.x_cm = s.centre_of_mass() - r.u_mid;
+    // As dyn::mass_centre: a centre within round-off of x = 0 is the geometric centre.
+    const double x_c = s.centre_of_mass();
+    r.x_cm = (std::abs(x_c) < dyn::kCentreRoundOff * s.problem().L ? 0.0 : x_c) - r.u_mid;
     return r;
   }
   const series::SeriesProblem& p = *problem_;

@@ -19,7 +19,11 @@ RigidState advance_rigid(const RigidState& s, double Xddot_new, double dt) {
 
 double mass_centre(const fem::Body& body, double t) {
   const fem::Body::MassMoments mm = body.mass_moments(t);
-  return mm.first / mm.mass;
+  const double x = mm.first / mm.mass;
+  // S sums terms of both signs over the body, so S/M carries a round-off of a few eps L that
+  // differs between equivalent grains (a uniform grain and the same as a table); a centre
+  // within kCentreRoundOff L of x = 0 is that noise and is the geometric centre.
+  return std::abs(x) < kCentreRoundOff * body.length() ? 0.0 : x;
 }
 
 }  // namespace vmbeam::dyn

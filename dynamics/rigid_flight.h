@@ -27,9 +27,13 @@ double rigid_acceleration(double thrust, double mass_total, double g, double the
 /// so Xddot is smooth and the rule is second-order).
 RigidState advance_rigid(const RigidState& s, double Xddot_new, double dt);
 
+/// Below this fraction of the body length a centre of mass is round-off of S = int m x dx.
+inline constexpr double kCentreRoundOff = 1e-13;
+
 /// The centre of mass of the undeformed body in case coordinates, S(t) / M(t) from
 /// fem::Body::mass_moments (line mass split at the grains' breakpoints, point masses
-/// included): where the mass present at t sits in the case, measured from x = 0.
+/// included): where the mass present at t sits in the case, measured from x = 0; exactly 0
+/// when |S/M| < kCentreRoundOff L (summation round-off, not a position).
 double mass_centre(const fem::Body& body, double t);
 
 }  // namespace vmbeam::dyn
