@@ -56,7 +56,7 @@ class DormandPrince {
 
  private:
   double error_norm(const Eigen::VectorXd& err, const Eigen::VectorXd& y_new) const;
-  double initial_step() ;
+  double initial_step();
 
   Rhs f_;
   double t_;
