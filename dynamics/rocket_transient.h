@@ -70,6 +70,16 @@ struct TransientView {
   const Eigen::VectorXd* y = nullptr;  ///< elastic lateral dofs (y, theta per node)
   const std::vector<double>* P = nullptr;  ///< axial force EA u_x per element
   double energy = 0.0;  ///< strain + kinetic energy of both fields in body axes
+  /// The axial and lateral solutions before their rigid modes are taken out: displacements
+  /// from the case's undeformed position in the frame that moves with rigid_case->X (the
+  /// integrators' frame; for a non-uniform burn it drifts from the mean axes' X by
+  /// c = (1/M) int m u_case, docs/moving_mass.md Sec. 3) (the rigid-rotation
+  /// pseudo-mode shows here, not in u and y).
+  const Eigen::VectorXd* u_case = nullptr;
+  const Eigen::VectorXd* y_case = nullptr;
+  /// The rigid motion of that frame, M X'' = T - M g sin theta (5.8): X + u(x) and
+  /// rigid_case->X + u_case(x) are the same absolute displacement of the case point x.
+  const RigidState* rigid_case = nullptr;
 };
 
 /// A diverging solution (NaN or an energy blow-up): the run stops with this message.
