@@ -17,6 +17,7 @@ struct HistoryRow {
   double y_aft, y_mid, y_fwd;
   double P_aft, P_mid, P_fwd;
   double energy;
+  double x_cm;  ///< centre of mass from the case's geometric centre, deformed body
 };
 
 std::string history_header();

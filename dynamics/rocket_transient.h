@@ -52,7 +52,16 @@ struct TransientView {
   double t = 0.0;
   long step = 0;
   bool shape = false;  ///< this output time is one of the requested shape times
+  /// The rigid motion of the mean axes (docs/moving_mass.md): X = (1/M) int m w dx, Xdot =
+  /// (1/M) int m w_t dx, the m-weighted means of the absolute axial displacement and velocity
+  /// of the material present at t, and Xddot = T/M - g sin theta (5.8). A case point x moves
+  /// by X + u(x); for a uniform burn of a body without case or point masses X is the rigid
+  /// solution of (5.8) itself.
   const RigidState* rigid = nullptr;
+  /// The centre of mass measured from the case's geometric centre (x = 0) in the deformed
+  /// body: S/M - u(0) (the mean-axis condition int m u = 0 puts the elastic part of the
+  /// centre of mass at the mean axes' origin, docs/moving_mass.md Sec. 4).
+  double x_cm = 0.0;
   const LoadState* loads = nullptr;
   double mass_total = 0.0;
   const AxialSystem* axial = nullptr;
@@ -62,10 +71,15 @@ struct TransientView {
   const std::vector<double>* P = nullptr;  ///< axial force EA u_x per element
   double energy = 0.0;  ///< strain + kinetic energy of both fields in body axes
   /// The axial and lateral solutions before their rigid modes are taken out: displacements
-  /// from the case's undeformed position in the frame that moves with X (the rigid-rotation
+  /// from the case's undeformed position in the frame that moves with rigid_case->X (the
+  /// integrators' frame; for a non-uniform burn it drifts from the mean axes' X by
+  /// c = (1/M) int m u_case, docs/moving_mass.md Sec. 3) (the rigid-rotation
   /// pseudo-mode shows here, not in u and y).
   const Eigen::VectorXd* u_case = nullptr;
   const Eigen::VectorXd* y_case = nullptr;
+  /// The rigid motion of that frame, M X'' = T - M g sin theta (5.8): X + u(x) and
+  /// rigid_case->X + u_case(x) are the same absolute displacement of the case point x.
+  const RigidState* rigid_case = nullptr;
 };
 
 /// A diverging solution (NaN or an energy blow-up): the run stops with this message.
