@@ -101,6 +101,7 @@ dyn::TransientView framed_view(const dyn::TransientView& v, OutputFrame frame) {
   dyn::TransientView c = v;
   c.u = v.u_case;
   c.y = v.y_case;
+  c.rigid = v.rigid_case;
   return c;
 }
 
