@@ -4,6 +4,7 @@ add_library(vmbeam_fem
   table_grain.cpp
   tapered_grain.cpp
   end_burner_grain.cpp
+  port_grain.cpp
   mesh.cpp
   body.cpp
   element_kernels.cpp

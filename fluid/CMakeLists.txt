@@ -9,6 +9,7 @@ add_library(vmbeam_fluid
   end_forces.cpp
   distributed_forces.cpp
   flow_model.cpp
+  port_burn.cpp
 )
 target_include_directories(vmbeam_fluid PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vmbeam_fluid PUBLIC vmbeam_numerics PRIVATE fmt::fmt vmbeam_warnings)

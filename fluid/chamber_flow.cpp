@@ -14,8 +14,14 @@
 namespace vmbeam::fluid {
 
 ChamberFlowProfile::ChamberFlowProfile(std::function<double(double)> burn_rate,
-                                       std::vector<double> stations, int gauss_points)
-    : burn_rate_(std::move(burn_rate)), stations_(std::move(stations)), gauss_points_(gauss_points) {
+                                       std::vector<double> stations, int gauss_points,
+                                       std::vector<std::pair<double, double>> point_sources)
+    : burn_rate_(std::move(burn_rate)), stations_(std::move(stations)), gauss_points_(gauss_points),
+      point_sources_(std::move(point_sources)) {
+  for (std::size_t i = 0; i < point_sources_.size(); ++i) {
+    detail::require_finite("point_sources", point_sources_[i].first, i);
+    detail::require_non_negative("point_sources", point_sources_[i].second, i);
+  }
   if (!burn_rate_) detail::fail_text("burn_rate", "", "no burn-rate function given");
   numerics::gauss_legendre(gauss_points_);  // validates gauss_points
   if (stations_.size() < 2)
@@ -31,6 +37,14 @@ ChamberFlowProfile::ChamberFlowProfile(std::function<double(double)> burn_rate,
   station_mass_flow_.assign(stations_.size(), 0.0);
   for (std::size_t i = stations_.size() - 1; i-- > 0;)
     station_mass_flow_[i] = station_mass_flow_[i + 1] + segment_integral(stations_[i], stations_[i + 1]);
+  for (std::size_t i = 0; i < stations_.size(); ++i) station_mass_flow_[i] += point_flow_forward_of(stations_[i]);
+}
+
+double ChamberFlowProfile::point_flow_forward_of(double x) const {
+  double q = 0.0;
+  for (const auto& [xs, rate] : point_sources_)
+    if (xs > x) q += rate;
+  return q;
 }
 
 double ChamberFlowProfile::burn_rate_at(double x) const {
@@ -56,9 +70,11 @@ double ChamberFlowProfile::mass_flow(double x) const {
   // Interval [x_i, x_{i+1}] holding x; the partial interval [x, x_{i+1}] is integrated with
   // the same rule, so Mdot(x) is exact wherever the station sums are.
   const auto it = std::upper_bound(stations_.begin(), stations_.end(), x);
-  if (it == stations_.end()) return 0.0;
+  if (it == stations_.end()) return point_flow_forward_of(x);
   const auto i1 = static_cast<std::size_t>(it - stations_.begin());
-  return station_mass_flow_[i1] + segment_integral(x, stations_[i1]);
+  // station_mass_flow_[i1] holds the sources forward of x_{i1}; add those in (x, x_{i1}].
+  return station_mass_flow_[i1] + segment_integral(x, stations_[i1]) + point_flow_forward_of(x) -
+         point_flow_forward_of(stations_[i1]);
 }
 
 double ChamberFlowProfile::integrate(

@@ -4,6 +4,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fluid/gas.h"
@@ -20,8 +21,10 @@ namespace vmbeam::fluid {
 class ChamberFlowProfile {
  public:
   /// stations strictly increasing, at least two; gauss_points in 1..64 (numerics::gauss_legendre).
+  /// point_sources: gas made at single sections (a burning end face), each (x, mass per
+  /// time >= 0); it flows past every section aft of x.
   ChamberFlowProfile(std::function<double(double)> burn_rate, std::vector<double> stations,
-                     int gauss_points = 3);
+                     int gauss_points = 3, std::vector<std::pair<double, double>> point_sources = {});
   /// Mdot(x) for x in [x_0, x_n] (4.1); throws numerics::ParameterError outside.
   double mass_flow(double x) const;
   /// Mdot at the nozzle entrance x_0: the whole motor's mass flow.
@@ -44,6 +47,9 @@ class ChamberFlowProfile {
   std::vector<double> stations_;
   std::vector<double> station_mass_flow_;
   int gauss_points_;
+  std::vector<std::pair<double, double>> point_sources_;
+  // The point sources forward of x (strictly).
+  double point_flow_forward_of(double x) const;
 };
 
 /// Fluid mass per unit length m_F = rho A_F (paper Sec. 4.1).

@@ -68,14 +68,15 @@ GimbalForce gimbal_force(double turned_force, double angle) {
 }
 
 EndForces end_forces(double p, const NozzleGeometry& nozzle, const ThrustModel& model,
-                     const Gimbal& gimbal, double jet_momentum_flux) {
+                     const Gimbal& gimbal, double jet_momentum_flux, double closure_area) {
   validate(nozzle);
   validate(model);
   validate(gimbal);
   detail::require_non_negative("jet_momentum_flux", jet_momentum_flux);
   EndForces f;
   f.p = p;
-  f.forward = forward_closure_force(p, nozzle.flow_area);
+  detail::require_non_negative("closure_area", closure_area);
+  f.forward = forward_closure_force(p, closure_area > 0.0 ? closure_area : nozzle.flow_area);
   if (const auto* n = std::get_if<NozzleCoefficient>(&model)) {
     f.nozzle = nozzle_force(p, nozzle, n->k_N);
   } else {

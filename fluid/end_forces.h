@@ -79,7 +79,10 @@ using numerics::EndForces;
 
 /// End forces for pressure p. jet_momentum_flux = m_F v^2 at the nozzle entrance
 /// (= Mdot^2 / (rho A_F)) is used only by GimbalModel::jet_momentum with gamma != 0.
+/// closure_area is the bore's area at the forward closure when it differs from the nozzle
+/// entrance's nozzle.flow_area (a port grain, docs/grains.md Sec. 4); 0 means the same.
 EndForces end_forces(double p, const NozzleGeometry& nozzle, const ThrustModel& model,
-                     const Gimbal& gimbal = {}, double jet_momentum_flux = 0.0);
+                     const Gimbal& gimbal = {}, double jet_momentum_flux = 0.0,
+                     double closure_area = 0.0);
 
 }  // namespace vmbeam::fluid

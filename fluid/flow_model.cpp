@@ -43,7 +43,8 @@ EndForces FlowModel::end_forces(double t, double nozzle_mass_flow) const {
     // m_F v^2 = Mdot v = Mdot^2 / (rho A_F), (3.27).
     jet_momentum_flux = nozzle_mass_flow * gas_speed(nozzle_mass_flow, density(gas, pt), geometry.flow_area);
   }
-  return fluid::end_forces(pt, geometry, thrust_model, gimbal, jet_momentum_flux);
+  const double closure = closure_flow_area_history ? closure_flow_area_history(t) : 0.0;
+  return fluid::end_forces(pt, geometry, thrust_model, gimbal, jet_momentum_flux, closure);
 }
 
 FlowState FlowModel::flow_state(double t, const ChamberFlowProfile& profile, double x) const {

@@ -21,6 +21,9 @@ struct FlowModel {
   /// A_F(t) when the bore grows as the grain burns (the paper updates A_F each step,
   /// Sec. 6.1); empty means the constant nozzle.flow_area.
   std::function<double(double)> flow_area_history;
+  /// A_F(t) at the forward closure when the bore is not uniform (a port grain burns faster
+  /// at the head end); empty means flow_area(t). Used for F_f = p A_F (6.7).
+  std::function<double(double)> closure_flow_area_history;
   ThrustModel thrust_model = NozzleCoefficient{};   ///< paper: k_N = 0.236
   GasProperties gas;                                ///< defaults reproduce Sec. IV
   Gimbal gimbal;                                    ///< paper: none

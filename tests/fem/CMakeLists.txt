@@ -25,3 +25,9 @@ vmbeam_add_test(fem_modal_accuracy_tests LABEL verification
 vmbeam_add_test(fem_modes_in_app_tests LABEL unit
   SOURCES test_modes_in_app.cpp
   LIBS vmbeam_app)
+
+# The port grain: its burn (fluid) and its m_prop(x, t) (fem) against closed forms, the bore
+# flow's own march, and the mass balance over a whole burn.
+vmbeam_add_test(fem_port_grain_tests LABEL verification
+  SOURCES test_port_grain.cpp
+  LIBS vmbeam_fem vmbeam_fluid)
