@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -147,6 +148,38 @@ void read_end_burner_grain(DeckReader& r, const std::string& prefix, double case
   }
 }
 
+// The port kind: outer_radius, port_radius, density, the burn law r_dot = a p^n
+// (rate_coefficient, pressure_exponent), burn_ends and stations (docs/grains.md Sec. 4).
+void read_port_grain(DeckReader& r, const std::string& prefix, double case_mass, const std::string& case_key,
+                     GrainSpec& g) {
+  g.outer_radius = positive(prefix + ".outer_radius", r.require_number(prefix + ".outer_radius"));
+  g.port_radius = positive(prefix + ".port_radius", r.require_number(prefix + ".port_radius"));
+  if (!(g.port_radius < g.outer_radius)) {
+    throw InputError(prefix + ".port_radius", format_value(g.port_radius),
+                     "must be less than " + prefix + ".outer_radius = " + format_value(g.outer_radius) +
+                         " (the port lies inside the case; no web would be left to burn)");
+  }
+  g.density = positive(prefix + ".density", r.require_number(prefix + ".density"));
+  g.rate_coefficient = positive(prefix + ".rate_coefficient", r.require_number(prefix + ".rate_coefficient"));
+  g.pressure_exponent = non_negative(prefix + ".pressure_exponent", r.require_number(prefix + ".pressure_exponent"));
+  if (!(g.pressure_exponent < 1.0)) {
+    throw InputError(prefix + ".pressure_exponent", format_value(g.pressure_exponent),
+                     "must be < 1: with n >= 1 the chamber pressure has no stable equilibrium with the throat "
+                     "(a rise in pressure makes more gas than the throat passes)");
+  }
+  g.burn_ends = choice(r, prefix + ".burn_ends", fluid::BurnEnds::none);
+  g.stations = count_at_least(r, prefix + ".stations", 32, 1);
+  if (g.stations > 10000) throw InputError(prefix + ".stations", std::to_string(g.stations), "must be at most 10000");
+  // Uniform at ignition: rho_p pi (R^2 - r_p^2) per length (G4.3).
+  g.propellant_mass = g.density * std::numbers::pi * (g.outer_radius * g.outer_radius - g.port_radius * g.port_radius);
+  g.propellant_mass_min = g.propellant_mass;
+  if (g.burn_ends != fluid::BurnEnds::none && !(case_mass > 0.0)) {
+    throw InputError(case_key, format_value(case_mass),
+                     "a port grain with burning ends (" + prefix + ".burn_ends) needs a case mass: behind a burning "
+                     "face the propellant is gone, and the segment would have no mass there");
+  }
+}
+
 // The grain of a segment: prefix is "grain" or "segment.N.grain"; grain.kind selects the
 // model, "uniform" by default (the keys of the other kinds are in README, "The grain").
 GrainSpec read_grain(DeckReader& r, const std::string& prefix, double case_mass, const std::string& case_key,
@@ -165,6 +198,7 @@ GrainSpec read_grain(DeckReader& r, const std::string& prefix, double case_mass,
       break;
     case GrainKind::tapered: read_tapered_grain(r, prefix, g); break;
     case GrainKind::end_burner: read_end_burner_grain(r, prefix, case_mass, case_key, length, g); break;
+    case GrainKind::port: read_port_grain(r, prefix, case_mass, case_key, g); break;
   }
   return g;
 }
@@ -174,10 +208,11 @@ GrainSpec read_grain(DeckReader& r, const std::string& prefix, double case_mass,
 // length it gives: the mean and the smallest value over the segment.
 void build_grain_model(SegmentSpec& s) {
   GrainSpec& g = s.grain;
-  if (g.uniform()) return;
+  if (g.uniform() || g.kind == GrainKind::port) return;  // the port grain is built with the flow
   with_deck_keys({}, g.key, [&] {
     switch (g.kind) {
       case GrainKind::uniform: break;
+      case GrainKind::port: break;
       case GrainKind::table: g.model = std::make_shared<fem::TableGrain>(g.x, g.t, g.mass, s.x_aft, s.x_fwd); break;
       case GrainKind::tapered:
         g.model = std::make_shared<fem::TaperedGrain>(s.x_aft, s.x_fwd, g.mass_aft, g.mass_fwd, g.burnout_aft, g.burnout_fwd);
@@ -189,6 +224,83 @@ void build_grain_model(SegmentSpec& s) {
   });
   g.propellant_mass = fem::propellant_mass(*g.model, s.x_aft, s.x_fwd, 0.0) / s.length;
   g.propellant_mass_min = fem::propellant_mass_min(*g.model, s.x_aft, s.x_fwd, 0.0);
+}
+
+// The port grain of the deck, if any: at most one, and the only grain that burns (its bore
+// is the flow passage of the whole motor).
+SegmentSpec* port_segment(Deck& d) {
+  SegmentSpec* port = nullptr;
+  for (SegmentSpec& s : d.segments) {
+    if (s.grain.kind != GrainKind::port) continue;
+    if (port) {
+      throw InputError(s.grain.key + ".kind", "\"port\"",
+                       "a deck takes one port grain (" + port->grain.key + " is one; in the [[segment]] form a "
+                       "shared [grain] applies to every segment, so give the port grain to one segment)");
+    }
+    port = &s;
+  }
+  if (!port) return nullptr;
+  for (const SegmentSpec& s : d.segments) {
+    if (&s == port || s.grain.propellant_mass == 0.0) continue;
+    throw InputError(s.grain.key + ".kind", "\"" + std::string(option_name(s.grain.kind)) + "\"",
+                     "beside the port grain [" + port->grain.key + "] no other grain may burn: the port's bore "
+                     "carries the motor's whole flow (leave that segment inert)");
+  }
+  return port;
+}
+
+// Integrates the port grain's burn (fluid::PortBurn, docs/grains.md Sec. 4) and hands the
+// transient its grain m_prop(x, t), the flow areas at the nozzle entrance and at the forward
+// closure and, with flow.chamber_pressure = "equilibrium", the chamber pressure history.
+void build_port_grain(Deck& d, SegmentSpec& s) {
+  GrainSpec& g = s.grain;
+  fluid::FlowModel& m = d.flow.model;
+  const fluid::PortGrainGeometry geometry{s.x_aft, s.x_fwd, g.outer_radius, g.port_radius, g.density,
+                                          g.rate_coefficient, g.pressure_exponent, g.burn_ends};
+  fluid::PortBurnOptions options;
+  options.stations = g.stations;
+  const ParameterKeys names{{"throat_area", "flow.throat_area"},
+                            {"characteristic_velocity", "gas.characteristic_velocity"},
+                            {"chamber_pressure", "flow.chamber_pressure"},
+                            {"gamma", "gas.gamma"},
+                            {"R", "gas.R"},
+                            {"chamber_temperature", "gas.chamber_temperature"}};
+  const double c_star = d.flow.characteristic_velocity.value_or(fluid::ideal_characteristic_velocity(m.gas));
+  auto burn = with_deck_keys(names, g.key, [&] {
+    return std::make_shared<const fluid::PortBurn>(geometry, m.gas, m.nozzle.throat_area, c_star,
+                                                   d.flow.equilibrium() ? nullptr : m.pressure, options);
+  });
+  const fluid::PortBurnHistory h = with_deck_keys(names, g.key, [&] { return burn->integrate(); });
+  fem::PortGrainHistory fh;
+  fh.stations = h.stations;
+  fh.dt = h.dt;
+  fh.radius = h.radius;
+  fh.radius_rate = h.radius_rate;
+  fh.face_aft = h.face_aft;
+  fh.face_aft_rate = h.face_aft_rate;
+  fh.face_fwd = h.face_fwd;
+  fh.face_fwd_rate = h.face_fwd_rate;
+  fh.aft_face_burns = g.burn_ends == fluid::BurnEnds::aft || g.burn_ends == fluid::BurnEnds::both;
+  fh.fwd_face_burns = g.burn_ends == fluid::BurnEnds::forward || g.burn_ends == fluid::BurnEnds::both;
+  fh.burned_out = h.burned_out;
+  auto port = with_deck_keys({}, g.key, [&] { return std::make_shared<const fem::PortGrain>(g.outer_radius, g.density, std::move(fh)); });
+  g.port = port;
+  g.model = port;
+  g.burn = burn;
+  if (d.flow.equilibrium()) {
+    // The rows' p_c, linear between them, ending at zero at the grain's burnout (inside the
+    // last row interval).
+    std::vector<double> times = h.times, p = h.chamber_pressure;
+    if (std::isfinite(port->burnout_time()) && times.size() > 2 && port->burnout_time() > times[times.size() - 2]) {
+      times.back() = port->burnout_time();
+      p.back() = 0.0;
+    }
+    m.pressure = std::make_shared<const fluid::TabulatedPressure>(std::move(times), std::move(p));
+  }
+  // The nozzle sees the port's area at the grain's aft end, the closure at its forward end.
+  const double xa = s.x_aft, xf = s.x_fwd;
+  m.flow_area_history = [port, xa](double t) { const double r = port->port_radius(xa, t); return std::numbers::pi * r * r; };
+  m.closure_flow_area_history = [port, xf](double t) { const double r = port->port_radius(xf, t); return std::numbers::pi * r * r; };
 }
 
 // Grading beyond a factor of 1000 between end and middle elements makes the element
@@ -227,6 +339,7 @@ std::string GrainSpec::mass_key() const {
     case GrainKind::table: return "mass";
     case GrainKind::tapered: return mass_aft <= mass_fwd ? "propellant_mass_aft" : "propellant_mass_fwd";
     case GrainKind::end_burner: return "propellant_mass";
+    case GrainKind::port: return "port_radius";
   }
   return "propellant_mass";
 }
@@ -351,13 +464,26 @@ Deck parse_deck(toml::table root, const std::vector<std::string>& overrides,
 
   d.flow_context.length = L;
   d.flow_context.grain_burnout_time = std::numeric_limits<double>::infinity();
-  double latest = 0.0;
-  for (const auto& s : d.segments) {
-    d.flow_context.propellant_mass += s.grain.propellant_mass * s.length;
-    if (std::isfinite(s.grain.burnout_time())) latest = std::max(latest, s.grain.burnout_time());
+  SegmentSpec* port = port_segment(d);
+  if (port) {
+    d.flow_context.port_flow_area = std::numbers::pi * port->grain.port_radius * port->grain.port_radius;
+    d.flow_context.port_key = port->grain.key + ".port_radius";
   }
-  if (latest > 0.0) d.flow_context.grain_burnout_time = latest;
+  auto grain_totals = [&d] {
+    double latest = 0.0;
+    d.flow_context.propellant_mass = 0.0;
+    for (const auto& s : d.segments) {
+      d.flow_context.propellant_mass += s.grain.propellant_mass * s.length;
+      if (std::isfinite(s.grain.burnout_time())) latest = std::max(latest, s.grain.burnout_time());
+    }
+    if (latest > 0.0) d.flow_context.grain_burnout_time = latest;
+  };
+  grain_totals();
   d.flow = read_flow(r, d.flow_context);
+  if (port) {
+    build_port_grain(d, *port);
+    grain_totals();
+  }
   if (d.flow.mass_flow) {
     // One source of truth: a mass-flow history drives the grain's burning, so what leaves
     // the grain passes the nozzle exactly; a grain burn rate beside it would be a second.

@@ -14,6 +14,8 @@
 #include "apps/options.h"
 #include "fem/end_burner_grain.h"
 #include "fem/grain.h"
+#include "fem/port_grain.h"
+#include "fluid/port_burn.h"
 
 namespace vmbeam::app {
 
@@ -23,15 +25,25 @@ enum class GrainKind {
   table,       ///< m_prop(x, t) tabulated, bilinear in between
   tapered,     ///< linear in x, burning out together or point by point
   end_burner,  ///< uniform, burning from one face with a moving front
+  port,        ///< a cylindrical port burning radially, r_dot = a p^n (docs/grains.md Sec. 4)
 };
 
 template <>
 struct OptionNames<GrainKind> {
-  static constexpr std::array<std::pair<GrainKind, std::string_view>, 4> table{
+  static constexpr std::array<std::pair<GrainKind, std::string_view>, 5> table{
       {{GrainKind::uniform, "uniform"},
        {GrainKind::table, "table"},
        {GrainKind::tapered, "tapered"},
-       {GrainKind::end_burner, "end-burner"}}};
+       {GrainKind::end_burner, "end-burner"},
+       {GrainKind::port, "port"}}};
+};
+template <>
+struct OptionNames<fluid::BurnEnds> {
+  static constexpr std::array<std::pair<fluid::BurnEnds, std::string_view>, 4> table{
+      {{fluid::BurnEnds::none, "none"},
+       {fluid::BurnEnds::aft, "aft"},
+       {fluid::BurnEnds::forward, "forward"},
+       {fluid::BurnEnds::both, "both"}}};
 };
 template <>
 struct OptionNames<fem::BurnFace> {
@@ -57,6 +69,16 @@ struct GrainSpec {
   // end-burner: grain.burn_from and the front speed (grain.front_speed, or length / burnout_time)
   fem::BurnFace burn_from = fem::BurnFace::aft;
   double front_speed = 0.0;
+  // port: the case radius, the initial port, the propellant density, the burn law
+  // r_dot = a p^n, which end faces burn and the station count of the burn's integration
+  double outer_radius = 0.0, port_radius = 0.0, density = 0.0;
+  double rate_coefficient = 0.0, pressure_exponent = 0.0;
+  fluid::BurnEnds burn_ends = fluid::BurnEnds::none;
+  int stations = 32;
+  /// The port grain's model (also in `model`), for its radius and the bore's state.
+  std::shared_ptr<const fem::PortGrain> port;
+  /// The port grain's burn (the bore's pressures and mass flow at any radii).
+  std::shared_ptr<const fluid::PortBurn> burn;
   /// The grain of every kind but uniform, built and validated with the segment's position
   /// when the deck is read (the uniform grain is built with the flow, which may drive it).
   std::shared_ptr<const fem::Grain> model;

@@ -62,8 +62,15 @@ std::shared_ptr<const fluid::PressureHistory> read_base_pressure(DeckReader& r, 
   }
   form = "constant";
   const std::string forms =
-      "a pressure, a table { times = [...], values = [...] } or { p0, amplitude, frequency, phase }";
+      "a pressure, a table { times = [...], values = [...] }, { p0, amplitude, frequency, phase } or "
+      "\"equilibrium\" (with a port grain)";
   if (!r.has(kPressure)) throw InputError(kPressure, "", "missing; give " + forms);
+  if (r.is_string(kPressure) && r.string(kPressure) == std::optional<std::string>("equilibrium")) {
+    // The history follows from the port grain's burn (docs/grains.md Sec. 4); a placeholder
+    // until the deck has integrated it.
+    form = "equilibrium";
+    return std::make_shared<const fluid::ConstantPressure>(0.0);
+  }
   if (!r.is_number(kPressure)) throw InputError(kPressure, r.value_text(kPressure), "must be " + forms);
   const double p = non_negative(kPressure, *r.number(kPressure));
   return std::make_shared<const fluid::ConstantPressure>(p);
@@ -75,6 +82,11 @@ std::shared_ptr<const fluid::PressureHistory> read_pressure(DeckReader& r, std::
   const auto ignition = r.number("flow.ignition_time");
   const auto tail_start = r.number("flow.tail_off_start");
   const auto tail_end = r.number("flow.tail_off_end");
+  if (form == "equilibrium" && (ignition || tail_start || tail_end)) {
+    const std::string k = ignition ? "flow.ignition_time" : tail_start ? "flow.tail_off_start" : "flow.tail_off_end";
+    throw InputError(k, format_value(ignition ? *ignition : tail_start ? *tail_start : *tail_end),
+                     "not with flow.chamber_pressure = \"equilibrium\": the grain's burn sets the whole history");
+  }
   if (tail_start && !tail_end) {
     throw InputError("flow.tail_off_end", "", "missing; flow.tail_off_start = " + format_value(*tail_start) +
                                                   " needs the end of the tail-off");
@@ -141,6 +153,7 @@ fluid::GasProperties read_gas(DeckReader& r) {
   gas.gamma = r.number("gas.gamma").value_or(gas.gamma);
   gas.R = r.number("gas.R").value_or(gas.R);
   gas.chamber_temperature = r.number("gas.chamber_temperature").value_or(gas.chamber_temperature);
+  r.number("gas.characteristic_velocity");  // read with the pressure form in read_flow
   const ParameterKeys names{{"gamma", "gas.gamma"}, {"R", "gas.R"}, {"chamber_temperature", "gas.chamber_temperature"}};
   with_deck_keys(names, "gas", [&] { fluid::validate(gas); });
   return gas;
@@ -238,8 +251,23 @@ FlowDeck read_flow(DeckReader& r, const FlowContext& ctx) {
   FlowDeck f;
   fluid::FlowModel& m = f.model;
 
-  m.nozzle.flow_area = positive("flow.flow_area", r.require_number("flow.flow_area"));
+  if (ctx.port_flow_area > 0.0) {
+    // A port grain's bore is the flow passage: its area is pi r^2 of the grain, not a key.
+    if (r.has("flow.flow_area")) {
+      throw InputError("flow.flow_area", format_value(r.number("flow.flow_area").value_or(0.0)),
+                       "not with a port grain: the flow area is the port's, pi " + ctx.port_key + "^2 = " +
+                           format_value(ctx.port_flow_area) + " at t = 0, growing as the port burns");
+    }
+    m.nozzle.flow_area = ctx.port_flow_area;
+  } else {
+    m.nozzle.flow_area = positive("flow.flow_area", r.require_number("flow.flow_area"));
+  }
   m.nozzle.throat_area = positive("flow.throat_area", r.require_number("flow.throat_area"));
+  if (ctx.port_flow_area > 0.0 && m.nozzle.throat_area > m.nozzle.flow_area) {
+    throw InputError("flow.throat_area", format_value(m.nozzle.throat_area),
+                     "larger than the port area pi " + ctx.port_key + "^2 = " + format_value(m.nozzle.flow_area) +
+                         " (the nozzle must converge to its throat)");
+  }
   if (m.nozzle.throat_area > m.nozzle.flow_area) {
     throw InputError("flow.throat_area", format_value(m.nozzle.throat_area),
                      "larger than flow.flow_area = " + format_value(m.nozzle.flow_area) +
@@ -267,6 +295,19 @@ FlowDeck read_flow(DeckReader& r, const FlowContext& ctx) {
   // parse_deck reads once with the other model keys.
 
   f.mass_flow = read_mass_flow(r, ctx, f.mass_flow_shape);
+
+  if (f.equilibrium() && !(ctx.port_flow_area > 0.0)) {
+    throw InputError(kPressure, "\"equilibrium\"",
+                     "needs a port grain (grain.kind = \"port\"), whose burning surface and burn law set the "
+                     "mass balance with the throat");
+  }
+  if (const auto c = r.number("gas.characteristic_velocity")) {
+    if (!f.equilibrium()) {
+      throw InputError("gas.characteristic_velocity", format_value(*c),
+                       "used only with flow.chamber_pressure = \"equilibrium\" (the throat's mass balance)");
+    }
+    f.characteristic_velocity = positive("gas.characteristic_velocity", *c);
+  }
 
   const ParameterKeys all{{"flow_area", "flow.flow_area"},
                   {"throat_area", "flow.throat_area"},

@@ -17,6 +17,10 @@ struct FlowContext {
   double propellant_mass = 0.0;
   /// When the grain's own burn rates exhaust it (infinity if nothing burns).
   double grain_burnout_time = 0.0;
+  /// A port grain's initial flow area pi r_p^2 (0: no port grain; flow.flow_area is then
+  /// required), and the key of its port radius for messages.
+  double port_flow_area = 0.0;
+  std::string port_key;
 };
 
 /// The internal flow of the deck: the fluid model and, when the deck gives one, the
@@ -27,8 +31,13 @@ struct FlowDeck {
   fluid::FlowModel model;
   /// Given by the flow.mass_flow.* keys; empty = the grain's own uniform burn drives the flow.
   std::optional<fluid::MassFlowHistory> mass_flow;
-  /// How flow.chamber_pressure was given: "constant", "table" or "oscillating".
+  /// How flow.chamber_pressure was given: "constant", "table", "oscillating" or
+  /// "equilibrium" (from the port grain's mass balance with the throat; the history is set
+  /// when the grain's burn has been integrated).
   std::string pressure_form = "constant";
+  bool equilibrium() const { return pressure_form == "equilibrium"; }
+  /// gas.characteristic_velocity, c* of the equilibrium (empty: the ideal value of the gas).
+  std::optional<double> characteristic_velocity;
   /// flow.mass_flow.shape ("rectangular", "trapezoidal", "table"), empty without a history.
   std::string mass_flow_shape;
   /// True when flow.nozzle_coefficient = "sonic" (k_N computed from gas.gamma).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <fstream>
 #include <limits>
 #include <numeric>
@@ -214,8 +215,16 @@ void check_derived_quantities(const Deck& d) {
   // The largest end force of the pressure history (a table's largest value, an oscillation's
   // peak); F_f = p A_F (6.7) bounds both ends' forces for the nozzle models of README.
   const double p_max = d.flow.model.pressure->peak();
-  const std::vector<Factor> force{{"flow.chamber_pressure", p_max, 1}, {"flow.flow_area", d.flow.model.nozzle.flow_area, 1}};
-  const double F = p_max * d.flow.model.nozzle.flow_area;
+  // A port grain's bore grows to the case's inner radius (docs/grains.md Sec. 4).
+  std::string area_key = "flow.flow_area";
+  double area_max = d.flow.model.nozzle.flow_area;
+  for (const SegmentSpec& s : d.segments) {
+    if (s.grain.kind != GrainKind::port) continue;
+    area_key = s.grain.key + ".outer_radius";
+    area_max = std::numbers::pi * s.grain.outer_radius * s.grain.outer_radius;
+  }
+  const std::vector<Factor> force{{"flow.chamber_pressure", p_max, 1}, {area_key, area_max, 1}};
+  const double F = p_max * area_max;
   require_range("the closure force p A_F", F, force, true);
   std::vector<Factor> accel = force;
   accel.push_back({keys_of(d, 0).mass, mass, -1});

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 #include <numbers>
 #include <nlohmann/json.hpp>
 
@@ -12,8 +14,75 @@
 #include "apps/summary_json.h"
 #include "apps/verbs.h"
 #include "dynamics/frozen_modes.h"
+#include "fluid/chamber_flow.h"
 
 namespace vmbeam::app {
+
+namespace {
+
+const SegmentSpec* port_segment_of(const Deck& deck) {
+  for (const SegmentSpec& s : deck.segments)
+    if (s.grain.port) return &s;
+  return nullptr;
+}
+
+// The bore's state at time t from the port grain's radii then (docs/grains.md Sec. 4).
+fluid::PortBoreState port_bore(const Deck& deck, const SegmentSpec& s, double t) {
+  std::vector<double> r;
+  s.grain.port->station_radii(t, r);
+  return s.grain.burn->bore(t, r, s.grain.port->face_aft(t), s.grain.port->face_fwd(t), deck.flow.model.p(t));
+}
+
+// The port grain at ignition, at web burnout (the port first reaches the case wall: the end
+// of the full-surface burn) and at burnout: pressures, thrust, burn rates and mass flow.
+nlohmann::json port_report(const Deck& deck, const SegmentSpec& s) {
+  const fem::PortGrain& g = *s.grain.port;
+  nlohmann::json out;
+  out["key"] = s.grain.key;
+  out["pressure_form"] = deck.flow.pressure_form;
+  out["burn_ends"] = std::string(option_name(s.grain.burn_ends));
+  out["stations"] = s.grain.stations;
+  auto at = [&](double t) {
+    const fluid::PortBoreState b = port_bore(deck, s, t);
+    const fem::EndForces ends = end_forces(deck, t);
+    nlohmann::json j;
+    j["time"] = t;
+    j["chamber_pressure"] = b.chamber_pressure;
+    j["nozzle_pressure"] = b.pressure.front();
+    j["thrust"] = ends.thrust();
+    // Where nothing burns any more the bore's rates are only its continuation (G4.10).
+    const bool burning = b.burning_area > 0.0;
+    j["burn_rate_head"] = burning ? b.radius_rate.back() : 0.0;
+    j["burn_rate_nozzle"] = burning ? b.radius_rate.front() : 0.0;
+    j["mass_flow"] = b.nozzle_mass_flow;
+    j["burning_area"] = b.burning_area;
+    j["mach_nozzle"] = b.nozzle_mach;
+    j["port_radius_aft"] = g.port_radius(s.x_aft, t);
+    j["port_radius_fwd"] = g.port_radius(s.x_fwd, t);
+    return j;
+  };
+  out["ignition"] = at(0.0);
+  out["web_burnout"] = at(g.web_burnout_time());
+  out["burnout"] = at(g.burnout_time());
+  return out;
+}
+
+std::string port_report_text(const nlohmann::json& j) {
+  std::string s = fmt::format("  port grain [{}], chamber pressure {}:\n", j["key"].get<std::string>(),
+                              j["pressure_form"].get<std::string>());
+  for (const char* k : {"ignition", "web_burnout", "burnout"}) {
+    const auto& a = j[k];
+    s += fmt::format(
+        "    {:<12} t = {:<11.6g} p_c {:.6g}, p_nozzle {:.6g}, thrust {:.6g}, r_dot head {:.6g} nozzle {:.6g}, "
+        "mass flow {:.6g}\n",
+        k, a["time"].get<double>(), a["chamber_pressure"].get<double>(), a["nozzle_pressure"].get<double>(),
+        a["thrust"].get<double>(), a["burn_rate_head"].get<double>(), a["burn_rate_nozzle"].get<double>(),
+        a["mass_flow"].get<double>());
+  }
+  return s;
+}
+
+}  // namespace
 
 int verb_check(const Deck& deck, const VerbOptions& opt) {
   const fem::Body body = build_body(deck);
@@ -61,7 +130,26 @@ int verb_check(const Deck& deck, const VerbOptions& opt) {
     j["explicit_dt_limit_lateral"] = 2.0 / w_lateral;
   }
   // The gas feels the whole acceleration T/M (gravity acts on it too, 4.3, 4.13).
-  j["flow"] = flow_report(deck.flow, deck.flow_context, t0, grain_mass_flow(deck, t0), ends.thrust() / mm.mass);
+  const SegmentSpec* port = port_segment_of(deck);
+  if (port) {
+    // The gas along the bore from the grain's own burning distribution: what burns forward
+    // of x flows past x, the faces' gas entering at the faces (G4.4).
+    const fem::Grain& g = *port->grain.model;
+    std::vector<double> stations{-0.5 * deck.length()};
+    for (double x : port->grain.port->history().stations)
+      if (x > stations.back()) stations.push_back(x);
+    if (0.5 * deck.length() > stations.back()) stations.push_back(0.5 * deck.length());
+    std::vector<std::pair<double, double>> sources;
+    for (int k = 0; k < g.point_rate_count(); ++k) sources.emplace_back(g.point_rate(k, t0).x, -g.point_rate(k, t0).rate);
+    const double xa = port->x_aft, xf = port->x_fwd;
+    const fluid::ChamberFlowProfile profile(
+        [&g, xa, xf](double x) { return x >= xa && x <= xf ? std::max(0.0, -g.rate(x, 0.0)) : 0.0; }, stations, 3,
+        sources);
+    j["flow"] = flow_report(deck.flow, deck.flow_context, t0, profile, ends.thrust() / mm.mass);
+    j["port"] = port_report(deck, *port);
+  } else {
+    j["flow"] = flow_report(deck.flow, deck.flow_context, t0, grain_mass_flow(deck, t0), ends.thrust() / mm.mass);
+  }
   j["mach_max"] = j["flow"]["mach_max"];  // the chamber Mach number, also at the top level
   const auto modes = deck_frozen_modes(deck, body, t0, 3);
   j["modes"] = modes_json(modes);
@@ -82,6 +170,7 @@ int verb_check(const Deck& deck, const VerbOptions& opt) {
   fmt::print("  explicit step limit    {:.6g}  (axial {:.6g}, lateral {:.6g})\n", j["explicit_dt_limit"].get<double>(),
              j["explicit_dt_limit_axial"].get<double>(), j["explicit_dt_limit_lateral"].get<double>());
   fmt::print("{}", flow_report_text(j["flow"]));
+  if (j.contains("port")) fmt::print("{}", port_report_text(j["port"]));
   auto list = [](const nlohmann::json& a) {
     std::string s;
     for (const auto& v : a) s += fmt::format(" {:.6g}", v.get<double>());
