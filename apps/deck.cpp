@@ -12,6 +12,7 @@
 #include "apps/deck_limits.h"
 #include "apps/deck_reader.h"
 #include "apps/input_error.h"
+#include "fem/mesh.h"
 #include "fem/table_grain.h"
 #include "fem/tapered_grain.h"
 #include "numerics/number_text.h"
@@ -259,6 +260,26 @@ void build_port_grain(Deck& d, SegmentSpec& s) {
                                           g.rate_coefficient, g.pressure_exponent, g.burn_ends};
   fluid::PortBurnOptions options;
   options.stations = g.stations;
+  {
+    // The stations on element nodes of the segment (every m-th, about grain.stations
+    // intervals): no element then holds a station inside, and M(t) keeps the elements' fast
+    // path (docs/grains.md Sec. 4.6).
+    std::vector<fem::SegmentDivision> divisions;
+    for (const SegmentSpec& q : d.segments) divisions.push_back({q.length, q.elements, q.grading});
+    const fem::Mesh mesh = fem::make_mesh(divisions);
+    const int k = static_cast<int>(&s - d.segments.data());
+    std::vector<double> nodes;
+    for (const auto& el : mesh.elements) {
+      if (el.segment != k) continue;
+      if (nodes.empty()) nodes.push_back(mesh.x[el.n0]);
+      nodes.push_back(mesh.x[el.n1]);
+    }
+    const std::size_t every = std::max<std::size_t>(1, static_cast<std::size_t>(s.elements / g.stations));
+    for (std::size_t i = 0; i < nodes.size(); i += every) options.station_points.push_back(nodes[i]);
+    if (options.station_points.back() != nodes.back()) options.station_points.push_back(nodes.back());
+    options.station_points.front() = s.x_aft;
+    options.station_points.back() = s.x_fwd;
+  }
   const ParameterKeys names{{"throat_area", "flow.throat_area"},
                             {"characteristic_velocity", "gas.characteristic_velocity"},
                             {"chamber_pressure", "flow.chamber_pressure"},

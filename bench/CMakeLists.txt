@@ -4,3 +4,9 @@
 add_executable(vmbeam_bench bench_transient_step.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_malloc.cpp)
 target_link_libraries(vmbeam_bench
   PRIVATE vmbeam_dynamics CLI11::CLI11 nlohmann_json::nlohmann_json vmbeam_warnings)
+
+# vmbeam_bench_grains: the step with the port grain beside the uniform grain at 100 and 1,000
+# elements (docs/benchmark.md, "Non-uniform grains"); counts allocations the same way.
+add_executable(vmbeam_bench_grains bench_grain_step.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_malloc.cpp)
+target_link_libraries(vmbeam_bench_grains
+  PRIVATE vmbeam_dynamics CLI11::CLI11 vmbeam_warnings)

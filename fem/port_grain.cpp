@@ -30,8 +30,19 @@ PortGrain::PortGrain(double outer_radius, double density, PortGrainHistory histo
     throw ParameterError("stations", std::to_string(rows_) + " rows", "the burn history is incomplete");
   }
   x0_ = h_.stations.front();
-  hx_ = (h_.stations.back() - x0_) / static_cast<double>(n_stations_ - 1);
+  inv_hx_ = static_cast<double>(n_stations_ - 1) / (h_.stations.back() - x0_);
+  inv_dt_ = 1.0 / h_.dt;
+  inv_length_.resize(n_stations_ - 1);
+  for (std::size_t j = 0; j + 1 < n_stations_; ++j) {
+    if (!(h_.stations[j + 1] > h_.stations[j]))
+      throw ParameterError("stations", h_.stations[j + 1], "must increase strictly", j + 1);
+    inv_length_[j] = 1.0 / (h_.stations[j + 1] - h_.stations[j]);
+  }
   t_last_ = h_.dt * static_cast<double>(rows_ - 1);
+  slice_.r.resize(n_stations_);
+  slice_.rdot.resize(n_stations_);
+  slice_.r0.resize(n_stations_ - 1);
+  slice_.r1.resize(n_stations_ - 1);
   if (h_.aft_face_burns) faces_.push_back(0);
   if (h_.fwd_face_burns) faces_.push_back(1);
 
@@ -71,7 +82,29 @@ PortGrain::PortGrain(double outer_radius, double density, PortGrainHistory histo
 
 PortGrain::Time PortGrain::time_at(double t) const {
   Time T{};
-  double u = t / h_.dt;
+  double u = t * inv_dt_;
+  std::size_t i = 0;
+  if (u <= 0.0) {
+    u = 0.0;
+  } else if (u >= static_cast<double>(rows_ - 1)) {
+    i = rows_ - 2;
+    u = 1.0;
+  } else {
+    i = std::min(static_cast<std::size_t>(u), rows_ - 2);
+    u -= static_cast<double>(i);
+  }
+  T.i = i;
+  const double u2 = u * u, dt = h_.dt;
+  T.h01 = u2 * (3.0 - 2.0 * u);
+  T.h00 = 1.0 - T.h01;
+  T.h10 = u * (u - 1.0) * (u - 1.0) * dt;
+  T.h11 = u2 * (u - 1.0) * dt;
+  return T;
+}
+
+PortGrain::Time PortGrain::rate_time_at(double t) const {
+  Time T{};
+  double u = t * inv_dt_;
   std::size_t i = 0;
   if (u <= 0.0) {
     u = 0.0;
@@ -119,13 +152,47 @@ double PortGrain::face_rate(const std::vector<double>& v, const std::vector<doub
   return T.d00 * v[T.i] + T.d10 * dv[T.i] + T.d01 * v[T.i + 1] + T.d11 * dv[T.i + 1];
 }
 
+std::size_t PortGrain::interval(double x) const {
+  const auto& s = h_.stations;
+  const std::size_t last = n_stations_ - 2;
+  const double u = (x - x0_) * inv_hx_;
+  std::size_t j = u <= 0.0 ? 0 : std::min(static_cast<std::size_t>(u), last);
+  while (j > 0 && x < s[j]) --j;
+  while (j < last && x >= s[j + 1]) ++j;
+  return j;
+}
+
 std::size_t PortGrain::interval(double x, double& frac) const {
-  const double u = (x - x0_) / hx_;
-  const double last = static_cast<double>(n_stations_ - 2);
-  double jf = std::floor(u);
-  jf = std::clamp(jf, 0.0, last);
-  frac = std::clamp(u - jf, 0.0, 1.0);
-  return static_cast<std::size_t>(jf);
+  // A guess from the mean spacing (exact for uniform stations), then the neighbours: the
+  // stations may be element nodes (graded, or summed with round-off).
+  const auto& s = h_.stations;
+  const std::size_t last = n_stations_ - 2;
+  const double u = (x - x0_) * inv_hx_;
+  std::size_t j = u <= 0.0 ? 0 : std::min(static_cast<std::size_t>(u), last);
+  while (j > 0 && x < s[j]) --j;
+  while (j < last && x >= s[j + 1]) ++j;
+  frac = std::clamp((x - s[j]) * inv_length_[j], 0.0, 1.0);
+  return j;
+}
+
+const PortGrain::Slice& PortGrain::slice(double t) const {
+  if (t == slice_.t) return slice_;
+  const Time T = rate_time_at(t);
+  for (std::size_t j = 0; j < n_stations_; ++j) {
+    slice_.r[j] = radius(j, T);
+    slice_.rdot[j] = radius_rate(j, T);
+  }
+  slice_.at_wall = *std::max_element(slice_.r.begin(), slice_.r.end()) >= R_;
+  for (std::size_t j = 0; j + 1 < n_stations_; ++j) {
+    slice_.r1[j] = (slice_.r[j + 1] - slice_.r[j]) * inv_length_[j];
+    slice_.r0[j] = slice_.r[j] - slice_.r1[j] * h_.stations[j];
+  }
+  slice_.face_aft = face(h_.face_aft, h_.face_aft_rate, T);
+  slice_.face_fwd = face(h_.face_fwd, h_.face_fwd_rate, T);
+  slice_.face_aft_rate = face_rate(h_.face_aft, h_.face_aft_rate, T);
+  slice_.face_fwd_rate = face_rate(h_.face_fwd, h_.face_fwd_rate, T);
+  slice_.t = t;
+  return slice_;
 }
 
 double PortGrain::face_aft(double t) const { return face(h_.face_aft, h_.face_aft_rate, time_at(t)); }
@@ -139,47 +206,50 @@ void PortGrain::station_radii(double t, std::vector<double>& r) const {
 
 double PortGrain::port_radius(double x, double t) const {
   if (t >= burnout_) return R_;
-  const Time T = time_at(t);
-  if (x < face(h_.face_aft, h_.face_aft_rate, T) || x > face(h_.face_fwd, h_.face_fwd_rate, T)) return R_;
+  const Slice& S = slice(t);
+  if (x < S.face_aft || x > S.face_fwd) return R_;
   double f;
   const std::size_t j = interval(x, f);
-  return std::min(R_, (1.0 - f) * radius(j, T) + f * radius(j + 1, T));
+  return std::min(R_, (1.0 - f) * S.r[j] + f * S.r[j + 1]);
 }
 
 double PortGrain::mass(double x, double t) const {
   if (t >= burnout_) return 0.0;
-  const Time T = time_at(t);
-  if (x < face(h_.face_aft, h_.face_aft_rate, T) || x > face(h_.face_fwd, h_.face_fwd_rate, T)) return 0.0;
-  double f;
-  const std::size_t j = interval(x, f);
-  const double r = std::min(R_, (1.0 - f) * radius(j, T) + f * radius(j + 1, T));
-  return rho_ * kPi * (R_ * R_ - r * r);  // G4.3
+  const Slice& S = slice(t);
+  if (!faces_.empty() && (x < S.face_aft || x > S.face_fwd)) return 0.0;
+  const std::size_t j = interval(x);
+  const double r = std::min(R_, S.r0[j] + S.r1[j] * x);
+  return rho_ * kPi * (R_ * R_ - r * r);  // G4.2
 }
 
 double PortGrain::rate(double x, double t) const {
   if (t < 0.0 || t >= burnout_) return 0.0;
-  const Time T = time_at(t);
-  if (x < face(h_.face_aft, h_.face_aft_rate, T) || x > face(h_.face_fwd, h_.face_fwd_rate, T)) return 0.0;
+  const Slice& S = slice(t);
+  if (x < S.face_aft || x > S.face_fwd) return 0.0;
   double f;
   const std::size_t j = interval(x, f);
-  const double r = (1.0 - f) * radius(j, T) + f * radius(j + 1, T);
+  const double r = (1.0 - f) * S.r[j] + f * S.r[j + 1];
   if (r >= R_) return 0.0;
-  const double rdot = (1.0 - f) * radius_rate(j, T) + f * radius_rate(j + 1, T);
-  return -2.0 * rho_ * kPi * r * rdot;  // d/dt of G4.3
+  const double rdot = (1.0 - f) * S.rdot[j] + f * S.rdot[j + 1];
+  return -2.0 * rho_ * kPi * r * rdot;  // d/dt of G4.2
 }
 
 double PortGrain::next_breakpoint(double x, double t) const {
   const auto& s = h_.stations;
-  const auto it = std::upper_bound(s.begin(), s.end(), x);
-  double next = it == s.end() ? std::numeric_limits<double>::infinity() : *it;
+  constexpr double none = std::numeric_limits<double>::infinity();
+  if (x >= s.back()) return none;
+  if (x < s.front()) return s.front();
+  const std::size_t j = interval(x);  // s[j] <= x < s[j + 1]
+  double next = s[j + 1];
   if (t >= burnout_) return next;
-  const Time T = time_at(t);
-  for (double xf : {face(h_.face_aft, h_.face_aft_rate, T), face(h_.face_fwd, h_.face_fwd_rate, T)})
-    if (xf > x && xf < next) next = xf;
+  const Slice& S = slice(t);
+  if (!faces_.empty()) {
+    for (double xf : {S.face_aft, S.face_fwd})
+      if (xf > x && xf < next) next = xf;
+  }
   // Where the port reaches the case wall inside the interval of x, m_prop has a kink.
-  if (it != s.begin() && it != s.end()) {
-    const std::size_t j = static_cast<std::size_t>(it - s.begin()) - 1;
-    const double r0 = radius(j, T), r1 = radius(j + 1, T);
+  if (S.at_wall) {
+    const double r0 = S.r[j], r1 = S.r[j + 1];
     if ((r0 - R_) * (r1 - R_) < 0.0) {
       const double xc = s[j] + (R_ - r0) / (r1 - r0) * (s[j + 1] - s[j]);
       if (xc > x && xc < next) next = xc;
@@ -190,12 +260,12 @@ double PortGrain::next_breakpoint(double x, double t) const {
 
 PointRate PortGrain::point_rate(int k, double t) const {
   const bool aft = faces_[static_cast<std::size_t>(k)] == 0;
-  const Time T = time_at(t);
-  const double sa = face(h_.face_aft, h_.face_aft_rate, T), sf = face(h_.face_fwd, h_.face_fwd_rate, T);
+  const Slice& S = slice(t);
+  const double sa = S.face_aft, sf = S.face_fwd;
   const double x = aft ? sa : sf;
   if (t < 0.0 || t >= burnout_ || !(sf > sa)) return {x, 0.0};
   // The face leaves behind it the propellant it passes: -m_prop(face) |dx_face/dt| (G4.12).
-  const double speed = aft ? face_rate(h_.face_aft, h_.face_aft_rate, T) : -face_rate(h_.face_fwd, h_.face_fwd_rate, T);
+  const double speed = aft ? S.face_aft_rate : -S.face_fwd_rate;
   return {x, -mass(x, t) * std::max(0.0, speed)};
 }
 

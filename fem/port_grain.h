@@ -1,6 +1,7 @@
 // A cylindrical-port grain: m_prop(x, t) from a port radius r(x, t) integrated on stations.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "fem/grain.h"
@@ -11,7 +12,7 @@ namespace vmbeam::fem {
 /// time rate (the burn's integration, fluid::PortBurn, fills it). Radii may exceed the
 /// outer radius: the web is gone where they do (docs/grains.md Sec. 4).
 struct PortGrainHistory {
-  std::vector<double> stations;     ///< uniform, x_0 = aft end of the grain, x_N = forward end
+  std::vector<double> stations;     ///< increasing, x_0 = aft end of the grain, x_N = forward end
   double dt = 0.0;                  ///< spacing of the rows, row i at t = i dt
   std::vector<double> radius;       ///< row-major: rows of stations.size() radii
   std::vector<double> radius_rate;  ///< dr/dt, the same layout
@@ -58,20 +59,38 @@ class PortGrain final : public Grain {
   struct Time {  // the row interval holding t and the Hermite basis there
     std::size_t i;
     double h00, h10, h01, h11;   // values
-    double d00, d10, d01, d11;   // time derivatives
+    double d00, d10, d01, d11;   // time derivatives (filled by rate_time_at only)
   };
+  // The basis for values only (the hot path of M(t)), and with the time derivatives.
   Time time_at(double t) const;
+  Time rate_time_at(double t) const;
   double radius(std::size_t j, const Time& T) const;
   double radius_rate(std::size_t j, const Time& T) const;
   double face(const std::vector<double>& v, const std::vector<double>& dv, const Time& T) const;
   double face_rate(const std::vector<double>& v, const std::vector<double>& dv, const Time& T) const;
   // The station interval holding x, and the fraction of the way along it.
   std::size_t interval(double x, double& frac) const;
+  // The station interval holding x (clamped to the first and last).
+  std::size_t interval(double x) const;
+
+  // The stations' radii, rates and the faces at one time: M(t) is filled by many calls at
+  // the same t, so the time interpolation is done once per time, not once per Gauss point.
+  // A cache in a const object: a PortGrain is evaluated from one thread (the transient's).
+  struct Slice {
+    double t = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> r, rdot;
+    std::vector<double> r0, r1;  // r = r0[j] + r1[j] x on interval j (linear in x)
+    double face_aft = 0.0, face_fwd = 0.0, face_aft_rate = 0.0, face_fwd_rate = 0.0;
+    bool at_wall = false;  // some station has reached R: the wall crossings are breakpoints
+  };
+  const Slice& slice(double t) const;
+  mutable Slice slice_;
 
   double R_, rho_;
   PortGrainHistory h_;
   std::size_t n_stations_ = 0, rows_ = 0;
-  double x0_ = 0.0, hx_ = 0.0;
+  double x0_ = 0.0, inv_hx_ = 0.0, inv_dt_ = 0.0;
+  std::vector<double> inv_length_;  // 1 / (x_j+1 - x_j)
   double t_last_ = 0.0;
   double burnout_ = 0.0, web_burnout_ = 0.0;
   std::vector<int> faces_;  // 0: aft, 1: forward, for each burning face

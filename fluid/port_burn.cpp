@@ -73,6 +73,17 @@ PortBurn::PortBurn(const PortGrainGeometry& grain, const GasProperties& gas, dou
     detail::fail_text("stations", std::to_string(opt_.stations), "must lie in 1 to 100000");
   if (opt_.steps_per_burn < 10 || opt_.steps_per_burn > 10000000)
     detail::fail_text("steps_per_burn", std::to_string(opt_.steps_per_burn), "must lie in 10 to 10000000");
+  if (!opt_.station_points.empty()) {
+    stations_ = opt_.station_points;
+    const double tol = 1e-12 * (g_.x_fwd - g_.x_aft);
+    if (stations_.size() < 2 || std::abs(stations_.front() - g_.x_aft) > tol || std::abs(stations_.back() - g_.x_fwd) > tol)
+      detail::fail_text("stations", std::to_string(stations_.size()) + " points", "must run from x_aft to x_fwd");
+    stations_.front() = g_.x_aft;
+    stations_.back() = g_.x_fwd;
+    for (std::size_t j = 1; j < stations_.size(); ++j)
+      if (!(stations_[j] > stations_[j - 1])) detail::fail("stations", stations_[j], "must increase strictly", j);
+    return;
+  }
   const int N = opt_.stations;
   stations_.resize(N + 1);
   const double h = (g_.x_fwd - g_.x_aft) / N;
@@ -109,9 +120,9 @@ PortBoreState PortBurn::bore(double t, const std::vector<double>& r, double s_a,
     return (x >= s_a && x <= s_f) ? std::min(r[j], R) : R;
   };
   auto radius_at = [&](double x) {
-    const double u = std::clamp((x - g_.x_aft) / (g_.x_fwd - g_.x_aft) * N, 0.0, static_cast<double>(N));
-    const int j = std::min(static_cast<int>(u), N - 1);
-    const double f = u - j;
+    const auto it = std::upper_bound(stations_.begin(), stations_.end(), x);
+    const int j = std::clamp(static_cast<int>(it - stations_.begin()) - 1, 0, N - 1);
+    const double f = std::clamp((x - stations_[j]) / (stations_[j + 1] - stations_[j]), 0.0, 1.0);
     return std::min(R, (1.0 - f) * r[j] + f * r[j + 1]);
   };
   // The burning part of interval j: [lo, hi], inside the faces, where r < R.

@@ -28,7 +28,10 @@ struct PortGrainGeometry {
 
 /// Numerical choices of the burn integration.
 struct PortBurnOptions {
-  int stations = 32;           ///< intervals of the station grid along the grain, >= 1
+  int stations = 32;           ///< intervals of the uniform station grid along the grain, >= 1
+  /// The stations themselves instead (strictly increasing from x_aft to x_fwd, e.g. element
+  /// nodes, so that no element holds a station inside); empty: the uniform grid.
+  std::vector<double> station_points;
   int steps_per_burn = 2000;   ///< RK4 steps over the web time estimated at t = 0
   bool bore_pressure_drop = true;  ///< false: the local pressure is the chamber pressure
 };
@@ -52,7 +55,7 @@ struct PortBoreState {
 /// continuation of the burn law past the case wall (the web is gone where r >= R), so that
 /// every row is a smooth function of time and the wall is met exactly by min(r, R).
 struct PortBurnHistory {
-  std::vector<double> stations;     ///< x_0 = x_aft < ... < x_N = x_fwd, uniform
+  std::vector<double> stations;     ///< x_0 = x_aft < ... < x_N = x_fwd
   double dt = 0.0;                  ///< spacing of the time rows
   std::vector<double> times;        ///< t_i = i dt
   std::vector<double> radius;       ///< row-major, times.size() rows of stations.size()
