@@ -29,3 +29,9 @@ vmbeam_add_test(fem_modes_in_app_tests LABEL unit
 vmbeam_add_test(fem_mass_scheme_tests LABEL verification
   SOURCES test_mass_schemes.cpp
   LIBS vmbeam_fem)
+
+# The port grain: its burn (fluid) and its m_prop(x, t) (fem) against closed forms, the bore
+# flow's own march, and the mass balance over a whole burn.
+vmbeam_add_test(fem_port_grain_tests LABEL verification
+  SOURCES test_port_grain.cpp
+  LIBS vmbeam_fem vmbeam_fluid)
