@@ -24,6 +24,11 @@ add_library(vmbeam_app
   verb_series.cpp
   compare_measures.cpp
   verb_compare.cpp
+  study.cpp
+  study_table.cpp
+  sweep_ranks.cpp
+  sweep_cases.cpp
+  verb_sweep.cpp
 )
 target_include_directories(vmbeam_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vmbeam_app
@@ -33,3 +38,12 @@ target_link_libraries(vmbeam_app
 
 add_executable(vmbeam main.cpp)
 target_link_libraries(vmbeam PRIVATE vmbeam_app CLI11::CLI11 vmbeam_warnings)
+
+# vmbeam sweep: CLI11 for its own options, and MPI (cmake/VmbeamMPI.cmake) to share its cases
+# among ranks when VMBEAM_MPI is ON.
+include(VmbeamMPI)
+target_link_libraries(vmbeam_app PRIVATE CLI11::CLI11)
+if(VMBEAM_MPI)
+  target_link_libraries(vmbeam_app PRIVATE MPI::MPI_CXX)
+  set_source_files_properties(sweep_ranks.cpp PROPERTIES COMPILE_DEFINITIONS VMBEAM_HAVE_MPI)
+endif()

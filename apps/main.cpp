@@ -15,12 +15,13 @@
 #include "apps/input_error.h"
 #include "apps/interrupt.h"
 #include "apps/verbs.h"
+#include "apps/verb_sweep.h"
 
 namespace {
 
 using namespace vmbeam::app;
 
-constexpr std::array<std::string_view, 5> verbs = {"check", "modes", "run", "series", "compare"};
+constexpr std::array<std::string_view, 6> verbs = {"check", "modes", "run", "series", "compare", "sweep"};
 
 // The options as text: CLI11 would read "nan" as a number and print its range checks with
 // the 309 digits of DBL_MAX, so the values are read and checked here, with messages that
@@ -91,10 +92,12 @@ int main(int argc, char** argv) {
     bool known = false;
     for (const auto v : verbs) known = known || v == verb;
     if (!known) {
-      fmt::print(stderr, "vmbeam: error: unknown verb \"{}\": expected check, modes, run, series or compare\n", verb);
+      fmt::print(stderr, "vmbeam: error: unknown verb \"{}\": expected check, modes, run, series, compare or sweep\n", verb);
       return 2;
     }
   }
+  app.add_subcommand("sweep", "a parameter study: vmbeam sweep STUDY [-o DIR] [-j N] (see vmbeam sweep --help)");
+  if (argc > 1 && std::string_view(argv[1]) == "sweep") return sweep_main(argc, argv);  // parses its own options
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libsuitesparse-dev libspectra-dev libgtest-dev
   libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   python3 python3-matplotlib
+  libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${packages[@]}"; do
