@@ -55,11 +55,13 @@ endif()
 add_library(vmbeam_warnings INTERFACE)
 target_compile_options(vmbeam_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+include(VmbeamHeaders)  # each library's include path holds only its own headers
 add_subdirectory(numerics)
 add_subdirectory(fem)
 add_subdirectory(fluid)
 add_subdirectory(dynamics)
 add_subdirectory(apps)
+include(VmbeamInstall)  # cmake --install: program, libraries, headers, find_package(vmbeam)
 
 if(VMBEAM_FUZZ)
   # Coverage feedback for libFuzzer from the code a deck passes through (the deck reader and

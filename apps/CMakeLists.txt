@@ -30,7 +30,7 @@ add_library(vmbeam_app
   sweep_cases.cpp
   verb_sweep.cpp
 )
-target_include_directories(vmbeam_app PUBLIC ${PROJECT_SOURCE_DIR})
+vmbeam_export_headers(vmbeam_app apps)
 target_link_libraries(vmbeam_app
   PUBLIC vmbeam_dynamics vmbeam_fem vmbeam_fluid tomlplusplus::tomlplusplus fmt::fmt
          nlohmann_json::nlohmann_json

@@ -4,3 +4,4 @@
 add_executable(vmbeam_bench bench_transient_step.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_malloc.cpp)
 target_link_libraries(vmbeam_bench
   PRIVATE vmbeam_dynamics CLI11::CLI11 nlohmann_json::nlohmann_json vmbeam_warnings)
+target_include_directories(vmbeam_bench PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/counting_malloc.h

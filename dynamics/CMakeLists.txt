@@ -15,7 +15,7 @@ add_library(vmbeam_dynamics
   rocket_transient.cpp
   output_clock.cpp
 )
-target_include_directories(vmbeam_dynamics PUBLIC ${PROJECT_SOURCE_DIR})
+vmbeam_export_headers(vmbeam_dynamics dynamics INSTALL)
 target_link_libraries(vmbeam_dynamics
   PUBLIC vmbeam_fem vmbeam_fluid vmbeam_integrators vmbeam_series Eigen3::Eigen
   PRIVATE vmbeam_warnings)

@@ -17,7 +17,7 @@ add_library(vmbeam_fem
   modal_analysis.cpp
   quasi_static_force.cpp
 )
-target_include_directories(vmbeam_fem PUBLIC ${PROJECT_SOURCE_DIR})
+vmbeam_export_headers(vmbeam_fem fem INSTALL)
 target_link_libraries(vmbeam_fem
   PUBLIC vmbeam_numerics Eigen3::Eigen Spectra::Spectra CHOLMOD::CHOLMOD
   PRIVATE vmbeam_warnings)

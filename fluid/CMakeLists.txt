@@ -10,5 +10,5 @@ add_library(vmbeam_fluid
   distributed_forces.cpp
   flow_model.cpp
 )
-target_include_directories(vmbeam_fluid PUBLIC ${PROJECT_SOURCE_DIR})
+vmbeam_export_headers(vmbeam_fluid fluid INSTALL)
 target_link_libraries(vmbeam_fluid PUBLIC vmbeam_numerics PRIVATE fmt::fmt vmbeam_warnings)

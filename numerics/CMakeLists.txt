@@ -7,7 +7,7 @@ add_library(vmbeam_numerics
   gauss_legendre.cpp
   cholmod_factor.cpp
 )
-target_include_directories(vmbeam_numerics PUBLIC ${PROJECT_SOURCE_DIR})
+vmbeam_export_headers(vmbeam_numerics numerics INSTALL)
 target_link_libraries(vmbeam_numerics
   PUBLIC Eigen3::Eigen CHOLMOD::CHOLMOD
   PRIVATE fmt::fmt vmbeam_warnings)

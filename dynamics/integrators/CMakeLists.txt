@@ -10,7 +10,7 @@ add_library(vmbeam_integrators
   make_integrator.cpp
   pattern_ops.cpp
 )
-target_include_directories(vmbeam_integrators PUBLIC ${PROJECT_SOURCE_DIR})
+vmbeam_export_headers(vmbeam_integrators dynamics/integrators INSTALL)
 target_link_libraries(vmbeam_integrators
   PUBLIC vmbeam_numerics Eigen3::Eigen CHOLMOD::CHOLMOD
   PRIVATE vmbeam_warnings)

@@ -14,5 +14,5 @@ add_library(vmbeam_series
   modal_integration.cpp
   series_solution.cpp
 )
-target_include_directories(vmbeam_series PUBLIC ${PROJECT_SOURCE_DIR})
+vmbeam_export_headers(vmbeam_series dynamics/series INSTALL)
 target_link_libraries(vmbeam_series PUBLIC vmbeam_numerics Eigen3::Eigen PRIVATE vmbeam_warnings)
