@@ -6,7 +6,9 @@ vmbeam_add_test(sweep_cli_tests LABEL cli SOURCES test_sweep_cli.cpp LIBS nlohma
 target_compile_definitions(sweep_cli_tests PRIVATE VMBEAM_EXE="$<TARGET_FILE:vmbeam>")
 add_dependencies(sweep_cli_tests vmbeam)
 
-if(VMBEAM_MPI)
+# Not under the sanitizers (scripts/sanitize.sh): the MPI runtime is not instrumented and hooks
+# the allocator itself; the Release suite runs it.
+if(VMBEAM_MPI AND NOT VMBEAM_SANITIZE)
   vmbeam_add_test(sweep_mpi_tests LABEL cli SOURCES test_sweep_mpi.cpp LIBS nlohmann_json::nlohmann_json)
   target_compile_definitions(sweep_mpi_tests PRIVATE VMBEAM_EXE="$<TARGET_FILE:vmbeam>"
                              VMBEAM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
