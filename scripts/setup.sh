@@ -11,6 +11,7 @@ packages=(
   python3 python3-matplotlib
   pybind11-dev python3-dev python3-numpy  # the Python module (apps/python)
   python3-vtk9  # reads the .vtu output back in tests/output (the test needs only the standard library without it)
+  libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${packages[@]}"; do
