@@ -22,10 +22,13 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 
 # Versions relied on (Debian 12): Eigen 3.4, Spectra 1.0 (template parameters changed from
-# 0.9), SuiteSparse 5.12 CHOLMOD, toml++ 3.3, CLI11 2.1, fmt 9, nlohmann_json 3.11.
+# 0.9), SuiteSparse 5.12 CHOLMOD and KLU, LAPACK 3.11, toml++ 3.3, CLI11 2.1, fmt 9, nlohmann_json 3.11.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(spectra 1.0 REQUIRED CONFIG)
 find_package(CHOLMOD REQUIRED)
+find_package(KLU REQUIRED)
+# LAPACK's band routines (Debian's liblapack-dev, or libopenblas-dev's LAPACK).
+find_package(LAPACK REQUIRED)
 find_package(tomlplusplus 3 REQUIRED CONFIG)
 find_package(CLI11 2 REQUIRED CONFIG)
 find_package(fmt 9 REQUIRED CONFIG)

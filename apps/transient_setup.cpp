@@ -129,8 +129,10 @@ nlohmann::json TransientSetup::summary(const dyn::TransientStats& s) const {
   j["pressure_tension"] = deck_.model.pressure_tension;
   j["static_elongation"] = static_elongation();
   auto solver = [](const dyn::SolverStats& st) {
-    return nlohmann::json{{"solves", st.solves}, {"factorizations", st.factorizations},
-                          {"pcg_solves", st.pcg_solves}, {"pcg_iterations", st.pcg_iterations}};
+    return nlohmann::json{{"backend", std::string(dyn::backend_name(st.backend))},
+                          {"solves", st.solves}, {"factorizations", st.factorizations},
+                          {"pcg_solves", st.pcg_solves}, {"pcg_iterations", st.pcg_iterations},
+                          {"newton_iterations", st.newton_iterations}};
   };
   j["axial_solver"] = solver(s.axial_solver);
   j["lateral_solver"] = solver(s.lateral_solver);

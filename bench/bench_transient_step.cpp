@@ -130,6 +130,7 @@ struct Options {
   long min_steps = 20;
   bool json = false;
   dyn::RefactorPolicy refactor = dyn::RefactorPolicy::automatic;
+  dyn::SolverBackend backend = dyn::SolverBackend::automatic;
 };
 
 const char* policy_name(dyn::RefactorPolicy p) {
@@ -152,6 +153,7 @@ struct Result {
   dyn::SolverStats axial_solver, lateral_solver;  // over the timed steps
   bool finite = true;
   dyn::RefactorPolicy refactor = dyn::RefactorPolicy::automatic;  // as requested
+  dyn::SolverBackend backend = dyn::SolverBackend::automatic;      // as requested
 
   double best_batch_seconds_per_step = 0.0;
   double cpu_seconds = 0.0;  // process CPU time of the timed steps
@@ -177,6 +179,7 @@ dyn::SolverStats difference(const dyn::SolverStats& after, const dyn::SolverStat
   d.direct_solves = after.direct_solves - before.direct_solves;
   d.pcg_solves = after.pcg_solves - before.pcg_solves;
   d.pcg_iterations = after.pcg_iterations - before.pcg_iterations;
+  d.backend = after.backend;
   return d;
 }
 
@@ -184,12 +187,14 @@ Result run_size(int elements, const Options& opt) {
   Result r;
   r.elements = elements;
   r.refactor = opt.refactor;
+  r.backend = opt.backend;
   const auto t_setup = Clock::now();
   Model model(elements);
   // Staggered as run_transient(): the axial step first, then the lateral one, which sees
   // P = EA u_x of the new axial state through couple() (5.10-5.11).
   dyn::IntegratorParameters parameters;  // beta 1/4, gamma 1/2: average acceleration
   parameters.options.solver.refactor = opt.refactor;
+  parameters.options.solver.backend = opt.backend;
   auto ia = dyn::make_integrator("newmark", model.axial, parameters);
   auto il = dyn::make_integrator("newmark", model.lateral, parameters);
   const Eigen::VectorXd ua0 = Eigen::VectorXd::Zero(model.axial.size());
@@ -266,7 +271,8 @@ Result run_size(int elements, const Options& opt) {
 
 nlohmann::json to_json(const Result& r) {
   auto solver = [&](const dyn::SolverStats& s) {
-    return nlohmann::json{{"solves", s.solves},
+    return nlohmann::json{{"backend", std::string(dyn::backend_name(s.backend))},
+                          {"solves", s.solves},
                           {"factorizations", s.factorizations},
                           {"direct_solves", s.direct_solves},
                           {"pcg_solves", s.pcg_solves},
@@ -278,6 +284,7 @@ nlohmann::json to_json(const Result& r) {
                         {"dofs_lateral", r.dofs_lateral},
                         {"method", "newmark"},
                         {"refactor", policy_name(r.refactor)},
+                        {"backend_requested", std::string(dyn::backend_name(r.backend))},
                         {"dt", kDt},
                         {"setup_seconds", r.setup_seconds},
                         {"warmup_steps", r.warmup_steps},
@@ -301,20 +308,25 @@ nlohmann::json to_json(const Result& r) {
 
 void print_header(const Options& opt) {
   std::printf("Coupled axial + lateral Newmark (beta 1/4, gamma 1/2) step of the paper's uniform "
-              "rocket, dt = %g s, consistent mass, refactor policy %s\n", kDt, policy_name(opt.refactor));
+              "rocket, dt = %g s, consistent mass, refactor policy %s, solver backend %s\n", kDt,
+              policy_name(opt.refactor), std::string(dyn::backend_name(opt.backend)).c_str());
   std::printf("us/step: wall time of the fastest of %ld batches; mean and cpu: over all timed "
               "steps; axial and lateral: mean wall time of each field's step\n", kBatches);
-  std::printf("%9s %8s %8s %10s %10s %10s %10s %10s %13s %9s %8s %10s\n", "elements", "dofs",
+  std::printf("%9s %8s %8s %10s %10s %10s %10s %10s %13s %9s %8s %10s", "elements", "dofs",
               "steps", "us/step", "mean us", "cpu us", "axial us", "lateral us", "elem-steps/s",
               "fact/step", "PCG/step", "alloc/step");
+  std::printf("  backends (axial / lateral)");
+  std::printf("\n");
 }
 
 void print_row(const Result& r) {
-  std::printf("%9d %8ld %8ld %10.2f %10.2f %10.2f %10.2f %10.2f %13.4g %9.3f %8.3f %10.3g%s\n",
+  std::printf("%9d %8ld %8ld %10.2f %10.2f %10.2f %10.2f %10.2f %13.4g %9.3f %8.3f %10.3g  %s / %s%s\n",
               r.elements, r.dofs_axial + r.dofs_lateral, r.steps, r.us_per_step(),
               r.us_per_step_mean(), r.us_per_step_cpu(), 1e6 * r.axial_seconds / r.steps,
               1e6 * r.lateral_seconds / r.steps, r.element_steps_per_second(),
               r.factorizations_per_step(), r.pcg_iterations_per_step(), r.allocations_per_step(),
+              std::string(dyn::backend_name(r.axial_solver.backend)).c_str(),
+              std::string(dyn::backend_name(r.lateral_solver.backend)).c_str(),
               r.finite ? "" : "  (not finite!)");
   std::fflush(stdout);
 }
@@ -373,9 +385,18 @@ int main(int argc, char** argv) {
   std::string policy = "automatic";
   app.add_option("--refactor", policy, "effective solver's refactor policy: automatic | every-change | when-drifted")
       ->check(CLI::IsMember({"automatic", "every-change", "when-drifted"}));
+  const std::map<std::string, dyn::SolverBackend> backends{
+      {"automatic", dyn::SolverBackend::automatic}, {"cholmod", dyn::SolverBackend::cholmod},
+      {"banded-lu", dyn::SolverBackend::banded_lu}, {"klu", dyn::SolverBackend::klu}};
+  std::string backend = "automatic";
+  app.add_option("--backend", backend,
+                 "effective solver's backend: automatic (LAPACK band routines for these banded "
+                 "matrices) | cholmod | banded-lu | klu (the last two for comparison)")
+      ->check(CLI::IsMember({"automatic", "cholmod", "banded-lu", "klu"}));
   app.add_flag("--json", opt.json, "one JSON line per size instead of the table");
   CLI11_PARSE(app, argc, argv);
   opt.refactor = policies.at(policy);
+  opt.backend = backends.at(backend);
 
   if (!counter_sees_allocations()) {
     std::fprintf(stderr, "vmbeam_bench: the allocation counter does not see malloc\n");

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "numerics/number_text.h"
+#include "numerics/parameter_error.h"
 
 namespace vmbeam::fem {
 
@@ -15,7 +16,16 @@ ShiftError::ShiftError(double sigma, double ratio, const std::string& reason)
       ratio_(ratio) {}
 
 SquareRootShiftInvert::SquareRootShiftInvert(const SquareRootPencil& pencil, double max_ratio)
-    : pencil_(pencil), n_(pencil.size()), max_ratio_(max_ratio), qr_(pencil.size(), pencil.bandwidth()) {}
+    : pencil_(pencil), n_(pencil.size()), max_ratio_(max_ratio), qr_(pencil.size(), pencil.bandwidth()) {
+  // nu >= 1 is an indefinite H = R^T R - C^T C, whatever bound is asked for; the Lanczos
+  // estimate of nu is a Ritz value, a lower bound converged to 1e-6, so a bound near 1 could
+  // let an indefinite H through.
+  if (!(max_ratio > 0.0 && max_ratio <= 0.99)) {
+    throw numerics::ParameterError("max_ratio", max_ratio,
+                                   "must lie in (0, 0.99]: a compressive share nu >= 1 makes K + K_G - "
+                                   "sigma M indefinite");
+  }
+}
 
 namespace {
 
@@ -53,6 +63,10 @@ void SquareRootShiftInvert::set_shift(double sigma) {
   nu_ = 0.0;
   if (pencil_.has_compression()) {
     estimate_ratio();
+    if (!(nu_ < 1.0)) {
+      throw ShiftError(sigma, nu_, "K + K_G - sigma M is indefinite: the compressive axial force takes " +
+                                       numerics::number_text(nu_) + " (>= 1) of the stiffness");
+    }
     if (!(nu_ <= max_ratio_)) {
       throw ShiftError(sigma, nu_, "the compressive axial force takes " + numerics::number_text(nu_) +
                                        " of the stiffness (at most " + numerics::number_text(max_ratio_) + ")");

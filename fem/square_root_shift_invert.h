@@ -38,7 +38,9 @@ class ShiftError : public std::runtime_error {
 class SquareRootShiftInvert {
  public:
   using Scalar = double;
-  /// `max_ratio` bounds nu (0.5: PCG's condition number is at most 2).
+  /// `max_ratio` bounds nu (0.5: PCG's condition number is at most 2); it must lie in
+  /// (0, 0.99] (numerics::ParameterError naming "max_ratio"), and nu >= 1, an indefinite
+  /// operator, is refused with ShiftError at any bound.
   explicit SquareRootShiftInvert(const SquareRootPencil& pencil, double max_ratio = 0.5);
 
   Eigen::Index rows() const { return n_; }

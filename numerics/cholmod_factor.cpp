@@ -100,6 +100,21 @@ bool CholmodFactor::ok() const {
   return true;
 }
 
+Eigen::Index CholmodFactor::failed_pivot() const {
+  const cholmod_factor* L = this->m_cholmodFactor;
+  if (L == nullptr || ok()) return -1;
+  // The factor is of P A P' in its natural order: position k is the caller's perm_[k].
+  if (L->minor < L->n) return perm_[L->minor];
+  if (!L->is_ll && !L->is_super) {
+    const int* p = static_cast<const int*>(L->p);
+    const double* x = static_cast<const double*>(L->x);
+    for (size_t j = 0; j < L->n; ++j) {
+      if (!(x[p[j]] > 0.0)) return perm_[j];
+    }
+  }
+  return -1;
+}
+
 bool CholmodFactor::supernodal() const {
   return this->m_cholmodFactor != nullptr && this->m_cholmodFactor->is_super;
 }

@@ -36,6 +36,10 @@ class CholmodFactor : public Eigen::CholmodDecomposition<SparseMatrix, Eigen::Up
   /// True if the last factorization produced a positive definite factor.
   bool ok() const;
 
+  /// The index (in the caller's order) of the first pivot that is not positive after a
+  /// failed factorization, or -1 if the factorization succeeded or none can be named.
+  Eigen::Index failed_pivot() const;
+
   /// True if CHOLMOD chose a supernodal factor (whose factorizations allocate workspace).
   bool supernodal() const;
 

@@ -41,7 +41,14 @@ bool residual_and_diagonal(const SparseMatrix& M, const SparseMatrix& C, const S
 }  // namespace
 
 CentralDifference::CentralDifference(SecondOrderSystem& system, const IntegratorOptions& options)
-    : Integrator(system, options) {}
+    : Integrator(system, options) {
+  // The explicit step uses C and K as given; a state-dependent g(u, v) needs its own scheme.
+  if (dynamic_cast<const StateDependentSystem*>(&system) != nullptr) {
+    throw std::invalid_argument(
+        "central-difference: a state-dependent system (StateDependentSystem) needs an implicit "
+        "scheme, which solves each step by Newton's method");
+  }
+}
 
 CentralDifference::~CentralDifference() = default;
 
@@ -75,7 +82,7 @@ void CentralDifference::solve_acceleration(double c_c) {
   if (!solver_) {
     // Created once, at the first consistent (non-diagonal) mass.
     solver_ = std::make_unique<EffectiveSolver>(options_.solver);
-    solver_->analyze(M);
+    solver_->analyze(M, system_.symmetric());
   }
   solver_->set_matrix(1.0, M, c_c, C, 0.0, K);
   solver_->solve(rhs_, x_);

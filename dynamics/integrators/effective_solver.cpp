@@ -6,7 +6,6 @@
 #include <cstring>
 #include <string>
 
-#include "numerics/cholmod_factor.h"
 #include "numerics/number_text.h"
 #include "dynamics/integrators/pattern_ops.h"
 
@@ -46,8 +45,8 @@ NonSymmetricMatrixError::NonSymmetricMatrixError(const std::string& matrix, Eige
           numerics::number_text(mirror_value) + ", a difference of " +
           numerics::number_text(asymmetry) + " of the entry's scale (tolerance " +
           numerics::number_text(tolerance) +
-          "); the symmetric (Cholesky) effective solver would solve a different system, and a "
-          "skew or non-symmetric matrix needs a non-symmetric solver"),
+          "); a Cholesky factor would solve a different system: a system with a skew or "
+          "non-symmetric matrix declares itself non-symmetric, which selects an LU backend"),
       matrix_(matrix),
       row_(row),
       col_(col),
@@ -57,7 +56,7 @@ NonSymmetricMatrixError::NonSymmetricMatrixError(const std::string& matrix, Eige
       tolerance_(tolerance) {}
 
 EffectiveSolver::EffectiveSolver(const SolverOptions& options)
-    : options_(options), factor_(std::make_unique<numerics::CholmodFactor>()) {
+    : options_(options) {
   if (!(options_.pcg_tolerance > 0.0)) {
     throw std::invalid_argument("SolverOptions.pcg_tolerance must be positive, got " +
                                 numerics::number_text(options_.pcg_tolerance));
@@ -74,9 +73,11 @@ EffectiveSolver::EffectiveSolver(const SolverOptions& options)
 
 EffectiveSolver::~EffectiveSolver() = default;
 
-bool EffectiveSolver::supernodal() const { return analyzed_ && factor_->supernodal(); }
+bool EffectiveSolver::supernodal() const {
+  return analyzed_ && factor_->backend() == SolverBackend::cholmod && !factor_->cheap_refactorization();
+}
 
-void EffectiveSolver::analyze(const SparseMatrix& pattern) {
+void EffectiveSolver::analyze(const SparseMatrix& pattern, bool symmetric) {
   if (pattern.rows() != pattern.cols() || !pattern.isCompressed()) {
     throw std::invalid_argument(
         "EffectiveSolver::analyze: the pattern must be square and compressed");
@@ -105,7 +106,7 @@ void EffectiveSolver::analyze(const SparseMatrix& pattern) {
       } else if (const int q = position(j, i); q < 0) {
         unmirrored_.push_back(p);
       } else if (i < j) {
-        pairs_.push_back({p, q});
+        pairs_.push_back({p, q, i, j});
       }
     }
   }
@@ -113,11 +114,18 @@ void EffectiveSolver::analyze(const SparseMatrix& pattern) {
   z_.setZero(n);
   p_.setZero(n);
   q_.setZero(n);
-  factor_->analyze_full(S_);
+  const SolverBackend backend = options_.backend == SolverBackend::automatic
+                                    ? choose_backend(S_, symmetric)
+                                    : options_.backend;
+  factor_ = make_linear_solver(backend);
+  factor_->analyze(S_);
+  stats_.backend = backend;
+  check_symmetry_ = symmetric_backend(backend);
   policy_ = options_.refactor;
   if (policy_ == RefactorPolicy::automatic) {
-    policy_ = factor_->supernodal() ? RefactorPolicy::when_drifted : RefactorPolicy::every_change;
+    policy_ = factor_->cheap_refactorization() ? RefactorPolicy::every_change : RefactorPolicy::when_drifted;
   }
+  if (!check_symmetry_) policy_ = RefactorPolicy::every_change;  // CG needs an SPD matrix
   analyzed_ = true;
   refused_ = false;
   factored_ = false;
@@ -163,7 +171,7 @@ void EffectiveSolver::set_matrix(double c_m, const SparseMatrix& M, double c_c,
     }
   }
   // A matrix equal to the factored one was checked when it was formed.
-  refused_ = differs_from_factor_ && !symmetric();
+  refused_ = check_symmetry_ && differs_from_factor_ && !symmetric();
   if (refused_) throw_asymmetry(c_m, M, c_c, C, c_k, K);
 }
 
@@ -178,9 +186,23 @@ bool EffectiveSolver::symmetric() const {
   for (const MirrorPair& pq : pairs_) differ |= bits(s[pq.p]) ^ bits(s[pq.q]);
   for (int p : unmirrored_) differ |= bits(s[p]);
   if (differ == 0) return true;
+  // Round-off asymmetry passes the entry's own scale, |a - b| <= tol max(|a|, |b|), in a
+  // branch-free pass; only if some pair fails that is the diagonal term of the scale
+  // (relative_asymmetry()'s test, without its search for the row and column) consulted.
+  const double tol = options_.symmetry_tolerance;
+  bool own_scale = true;
   for (const MirrorPair& pq : pairs_) {
-    if (s[pq.p] != s[pq.q] && relative_asymmetry(s, pq.p, pq.q) > options_.symmetry_tolerance)
-      return false;
+    const double a = s[pq.p], b = s[pq.q];
+    own_scale &= std::abs(a - b) <= tol * std::max(std::abs(a), std::abs(b));
+  }
+  if (!own_scale) {
+    for (const MirrorPair& pq : pairs_) {
+      const double a = s[pq.p], b = s[pq.q];
+      if (a == b) continue;
+      const double d_i = diagonal_[pq.i] >= 0 ? s[diagonal_[pq.i]] : 0.0;
+      const double d_j = diagonal_[pq.j] >= 0 ? s[diagonal_[pq.j]] : 0.0;
+      if (std::abs(a - b) > tol * entry_scale(a, b, d_i, d_j)) return false;
+    }
   }
   for (int p : unmirrored_) {
     if (s[p] != 0.0 && relative_asymmetry(s, p, -1) > options_.symmetry_tolerance) return false;
@@ -211,12 +233,12 @@ void EffectiveSolver::throw_asymmetry(double c_m, const SparseMatrix& M, double 
                                       const SparseMatrix& K) const {
   const double* s = S_.valuePtr();
   double worst = -1.0;
-  MirrorPair at{-1, -1};
+  MirrorPair at{-1, -1, -1, -1};
   auto consider = [&](int p, int q) {
     const double r = relative_asymmetry(s, p, q);
     if (r > worst) {
       worst = r;
-      at = {p, q};
+      at = {p, q, -1, -1};
     }
   };
   for (const MirrorPair& pq : pairs_) consider(pq.p, pq.q);
@@ -257,14 +279,15 @@ bool EffectiveSolver::coefficients_drifted() const {
 }
 
 void EffectiveSolver::refactor() {
-  factor_->factorize_full(S_);
+  const FactorStatus status = factor_->factorize(S_);
   ++stats_.factorizations;
-  if (!factor_->ok()) {
+  if (!status.ok()) {
     factored_ = false;
-    throw LinearSolveError(
-        "effective matrix c_m M + c_c C + c_k K is not positive definite (c_m = " +
-        numerics::number_text(coefficients_[0]) + ", c_c = " + numerics::number_text(coefficients_[1]) +
-        ", c_k = " + numerics::number_text(coefficients_[2]) + ")");
+    throw FactorizationError(
+        factor_->backend(), status.failed_pivot,
+        "the effective matrix c_m M + c_c C + c_k K (c_m = " + numerics::number_text(coefficients_[0]) +
+            ", c_c = " + numerics::number_text(coefficients_[1]) +
+            ", c_k = " + numerics::number_text(coefficients_[2]) + ")");
   }
   factored_values_ = Eigen::Map<const Eigen::VectorXd>(S_.valuePtr(), S_.nonZeros());
   for (int i = 0; i < 3; ++i) factored_coefficients_[i] = coefficients_[i];
@@ -289,7 +312,7 @@ void EffectiveSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
     }
   }
   if (!differs_from_factor_) {
-    factor_->solve_into(b, x);
+    factor_->solve(b, x);
     ++stats_.direct_solves;
     return;
   }
@@ -301,7 +324,7 @@ void EffectiveSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   }
   // The old factor is too far from S to converge in the allowed iterations: refactor now.
   refactor();
-  factor_->solve_into(b, x);
+  factor_->solve(b, x);
   ++stats_.direct_solves;
 }
 
@@ -317,7 +340,7 @@ void EffectiveSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
 bool EffectiveSolver::pcg(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   x.setZero();
   r_ = b;
-  factor_->solve_into(r_, z_);
+  factor_->solve(r_, z_);
   double rz = r_.dot(z_);
   const double rz0 = rz;
   if (!(rz0 > 0.0)) return rz0 == 0.0;  // b = 0 gives x = 0
@@ -330,7 +353,7 @@ bool EffectiveSolver::pcg(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
     const double alpha = rz / pq;
     x.noalias() += alpha * p_;
     r_.noalias() -= alpha * q_;
-    factor_->solve_into(r_, z_);
+    factor_->solve(r_, z_);
     const double rz_new = r_.dot(z_);
     stats_.last_iterations = it;
     stats_.last_error_estimate = std::sqrt(std::max(rz_new, 0.0) / rz0);

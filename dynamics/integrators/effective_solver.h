@@ -7,24 +7,16 @@
 #include <utility>
 #include <vector>
 
+#include "dynamics/integrators/linear_solver.h"
 #include "dynamics/integrators/second_order_system.h"
-
-namespace vmbeam::numerics {
-class CholmodFactor;
-}  // namespace vmbeam::numerics
 
 namespace vmbeam::dyn {
 
-/// The effective matrix could not be factored (not positive definite).
-class LinearSolveError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// A matrix given to the symmetric effective solver is not symmetric. The Cholesky factor
-/// reads one triangle of S only, so it would silently solve a different system: a skew
-/// (gyroscopic) damping or a non-symmetric (follower-load) stiffness needs a non-symmetric
-/// solver, which this one is not. Names the matrix and its most asymmetric entry.
+/// A matrix given to a symmetric backend of the effective solver is not symmetric. A
+/// Cholesky factor reads one triangle of S only, so it would silently solve a different
+/// system: a skew (gyroscopic) damping or a non-symmetric (follower-load) stiffness needs an
+/// LU backend, which a system gets by declaring itself non-symmetric
+/// (SecondOrderSystem::symmetric()). Names the matrix and its most asymmetric entry.
 class NonSymmetricMatrixError : public LinearSolveError {
  public:
   /// `matrix` is "M", "C" or "K" (or "S" if no single term accounts for it); (row, col) is
@@ -56,7 +48,8 @@ class NonSymmetricMatrixError : public LinearSolveError {
 
 /// When the effective solver refactors a changed S.
 enum class RefactorPolicy {
-  /// every_change for a simplicial factor, when_drifted for a supernodal one. CHOLMOD goes
+  /// every_change for the band backends, the LU backends and a simplicial CHOLMOD factor,
+  /// when_drifted for a supernodal one. CHOLMOD goes
   /// supernodal when the factorization is flop-heavy relative to the factor's size, which is
   /// when a refactorization costs many solves (and allocates workspace); for the banded
   /// matrices of slender bodies a simplicial refactorization costs about as much as the
@@ -65,11 +58,16 @@ enum class RefactorPolicy {
   /// Refactor whenever S changed: direct solves only, exact to round-off.
   every_change,
   /// PCG with the last factor as preconditioner; refactor when it stops being cheap.
+  /// Symmetric backends only (CG needs a symmetric positive definite S): an LU backend
+  /// refactors every change whatever is asked.
   when_drifted,
 };
 
-/// How the effective solver trades refactorizations against preconditioned CG iterations.
+/// Which backend factors S, and how the effective solver trades refactorizations against
+/// preconditioned CG iterations.
 struct SolverOptions {
+  /// The factorization; automatic: choose_backend() on the pattern and the declared symmetry.
+  SolverBackend backend = SolverBackend::automatic;
   /// When to refactor a changed S.
   RefactorPolicy refactor = RefactorPolicy::automatic;
   /// PCG stops when sqrt(r' F^-1 r) / sqrt(b' F^-1 b), F the old factor, is at most this:
@@ -102,13 +100,18 @@ struct SolverStats {
   long pcg_iterations = 0;  ///< total PCG iterations (one factor solve + one S product each)
   int last_iterations = 0;  ///< PCG iterations of the last solve (0 if it was direct)
   double last_error_estimate = 0.0;  ///< sqrt(r' F^-1 r / b' F^-1 b) of the last PCG solve
+  long newton_iterations = 0;  ///< Newton iterations of state-dependent steps (0 if linear)
+  SolverBackend backend = SolverBackend::automatic;  ///< the backend analyze() chose
 };
 
-/// Forms S on the value array of the shared pattern and solves with CHOLMOD: symbolic analysis
-/// once; numeric refactorization only when S has drifted; in between, conjugate gradients
-/// preconditioned by the last factor, to a stated backward-error tolerance. No heap
-/// allocation after the first solve with a simplicial factor (what CHOLMOD picks for slender,
-/// banded structures); a supernodal factor's refactorizations allocate CHOLMOD workspace.
+/// Forms S on the value array of the shared pattern and solves with a LinearSolver backend
+/// chosen once in analyze() (choose_backend(): LAPACK's band routines for the banded chain of
+/// a slender body, CHOLMOD or KLU otherwise): symbolic analysis once; numeric refactorization
+/// only when S has changed (or, policy when_drifted, drifted; in between, conjugate gradients
+/// preconditioned by the last factor, to a stated backward-error tolerance). A symmetric
+/// backend refuses a non-symmetric S (NonSymmetricMatrixError) and every backend reports a
+/// failed pivot (FactorizationError) instead of solving with it. No heap allocation after the
+/// first solve (a supernodal CHOLMOD factor's refactorizations excepted).
 class EffectiveSolver {
  public:
   explicit EffectiveSolver(const SolverOptions& options = {});
@@ -116,18 +119,20 @@ class EffectiveSolver {
   EffectiveSolver(const EffectiveSolver&) = delete;
   EffectiveSolver& operator=(const EffectiveSolver&) = delete;
 
-  /// Analyses the shared pattern once (fill-reducing ordering, symbolic factor) and sizes all
-  /// work storage. The pattern's values are ignored.
-  void analyze(const SparseMatrix& pattern);
+  /// Chooses the backend (options().backend, or from the pattern and `symmetric`, what the
+  /// system declares), analyses the shared pattern once and sizes all work storage. The
+  /// pattern's values are ignored.
+  void analyze(const SparseMatrix& pattern, bool symmetric = true);
 
   /// Forms S = c_m M + c_c C + c_k K on the value arrays (terms with a zero coefficient are
-  /// skipped). M, C, K must share the analysed pattern. Throws NonSymmetricMatrixError if S
-  /// is not symmetric (checked in O(nnz) without allocation whenever S differs from the
-  /// factored matrix).
+  /// skipped). M, C, K must share the analysed pattern. With a symmetric backend, throws
+  /// NonSymmetricMatrixError if S is not symmetric (checked in O(nnz) without allocation
+  /// whenever S differs from the factored matrix).
   void set_matrix(double c_m, const SparseMatrix& M, double c_c, const SparseMatrix& C, double c_k,
                   const SparseMatrix& K);
 
   /// Solves S x = b for the S of the last set_matrix(); x must be pre-sized and not alias b.
+  /// Throws FactorizationError if S cannot be factored.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x);
 
   /// The effective matrix of the last set_matrix() (full symmetric storage).
@@ -135,11 +140,17 @@ class EffectiveSolver {
   /// Work counters.
   const SolverStats& stats() const { return stats_; }
   /// Zeroes the work counters.
-  void reset_stats() { stats_ = SolverStats{}; }
+  void reset_stats() {
+    const SolverBackend backend = stats_.backend;
+    stats_ = SolverStats{};
+    stats_.backend = backend;
+  }
   /// The options in force.
   const SolverOptions& options() const { return options_; }
-  /// True if CHOLMOD chose a supernodal factor (known after analyze()).
+  /// True if the backend is a supernodal CHOLMOD factor (known after analyze()).
   bool supernodal() const;
+  /// The backend analyze() chose (automatic before).
+  SolverBackend backend() const { return stats_.backend; }
   /// The policy in force after analyze(): every_change or when_drifted.
   RefactorPolicy policy() const { return policy_; }
 
@@ -155,11 +166,13 @@ class EffectiveSolver {
 
   SolverOptions options_;
   RefactorPolicy policy_ = RefactorPolicy::every_change;
-  std::unique_ptr<numerics::CholmodFactor> factor_;
+  std::unique_ptr<LinearSolver> factor_;
+  bool check_symmetry_ = true;  // the backend reads one triangle of S
   SparseMatrix S_;                   // current effective matrix, shared pattern
   Eigen::VectorXd factored_values_;  // values of S at the last factorization
   struct MirrorPair {
     int p, q;  // value positions of (i, j), i < j, and of its mirror (j, i)
+    int i, j;  // row and column of p
   };
   std::vector<MirrorPair> pairs_;   // every mirrored off-diagonal pair once
   std::vector<int> unmirrored_;     // off-diagonal entries whose mirror is not in the pattern

@@ -60,8 +60,12 @@ void validate(const AlphaCoefficients& c) {
 
 GeneralizedAlpha::GeneralizedAlpha(SecondOrderSystem& system, const AlphaCoefficients& c,
                                    const IntegratorOptions& options)
-    : Integrator(system, options), c_(c), solver_(options.solver) {
+    : Integrator(system, options),
+      c_(c),
+      solver_(options.solver),
+      nonlinear_(dynamic_cast<StateDependentSystem*>(&system)) {
   validate(c);
+  if (nonlinear_ != nullptr) residuals_.assign(static_cast<std::size_t>(options_.newton.max_iterations) + 1, 0.0);
   const bool newmark = c.alpha_m == 0.0 && c.alpha_f == 0.0;
   if (newmark) {
     // Hughes, The Finite Element Method (2000), Ch. 9 (Newmark stability): undamped critical Omega
@@ -73,6 +77,12 @@ GeneralizedAlpha::GeneralizedAlpha(SecondOrderSystem& system, const AlphaCoeffic
     omega_crit_ = std::numeric_limits<double>::infinity();
     name_ = c.alpha_m == 0.0 ? "hht" : "generalized-alpha";
   }
+}
+
+SolverStats GeneralizedAlpha::solver_stats() const {
+  SolverStats s = solver_.stats();
+  s.newton_iterations = newton_iterations_;
+  return s;
 }
 
 double GeneralizedAlpha::stability_limit() const {
@@ -88,10 +98,19 @@ void GeneralizedAlpha::initialize(double t0, const Eigen::VectorXd& u0, const Ei
   rhs_.setZero(n);
   x_.setZero(n);
   const SparseMatrix& M = system_.mass();
-  solver_.analyze(M);
-  // M_0 a_0 = f_0 - C_0 v_0 - K_0 u_0: M is positive definite even for a free-free body.
+  solver_.analyze(M, system_.symmetric());
+  // M_0 a_0 = f_0 - C_0 v_0 - K_0 u_0 (f_0 - g(u_0, v_0) for a state-dependent system): M is
+  // positive definite even for a free-free body.
   rhs_ = system_.force();
-  subtract_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
+  if (nonlinear_ != nullptr) {
+    u_star_.setZero(n);
+    v_star_.setZero(n);
+    dx_.setZero(n);
+    nonlinear_->update(t0, u_, v_);
+    rhs_ = system_.force() - nonlinear_->internal_force();
+  } else {
+    subtract_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
+  }
   solver_.set_matrix(1.0, M, 0.0, system_.damping(), 0.0, system_.stiffness());
   solver_.solve(rhs_, a_);
   // b_0 = a_0: b then lags a by (alpha_m - alpha_f) dt, an O(dt) start-up difference that
@@ -112,9 +131,17 @@ void GeneralizedAlpha::step(double& t, double dt) {
   u_ += dt * v_ + (dt * dt) * ((0.5 - beta) * b_ + beta * w_);
   v_ += dt * ((1.0 - gamma) * b_ + gamma * w_);
   const double t_new = t_ + dt;
-  system_.update(t_new);
   const double c_c = gamma * dt * c1;
   const double c_k = beta * dt * dt * c1;
+  if (nonlinear_ != nullptr) {
+    newton_solve(t_new, c_c, c_k);
+    b_ = c1 * x_ + w_;
+    a_.swap(x_);
+    t_ = t_new;
+    t = t_;
+    return;
+  }
+  system_.update(t_new);
   // M a + C (v* + c_c a) + K (u* + c_k a) = f at t_{n+1}.
   rhs_ = system_.force();
   // An undamped system (has_damping() false) skips the zero values of C.
@@ -129,6 +156,40 @@ void GeneralizedAlpha::step(double& t, double dt) {
   a_.swap(x_);
   t_ = t_new;
   t = t_;
+}
+
+// Newton's method for a_{n+1} = x: u = u* + c_k x, v = v* + c_c x, r(x) = f - M x - g(u, v),
+// dr/dx = -(M + c_c C_T + c_k K_T) = -S (M taken as state-independent, as the interface
+// states), so each correction solves S dx = r. Quadratic near the solution for a smooth g
+// (Dennis & Schnabel 1996, Thm. 5.2.1). On return u_, v_ hold the converged state.
+void GeneralizedAlpha::newton_solve(double t_new, double c_c, double c_k) {
+  u_star_ = u_;
+  v_star_ = v_;
+  x_ = a_;  // the initial guess: the acceleration does not jump
+  residual_count_ = 0;
+  const NewtonOptions& opt = options_.newton;
+  for (int it = 0;; ++it) {
+    u_ = u_star_ + c_k * x_;
+    v_ = v_star_ + c_c * x_;
+    nonlinear_->update(t_new, u_, v_);
+    const SparseMatrix& M = system_.mass();
+    multiply(M, x_, dx_);  // dx_ holds M x for the moment
+    const Eigen::VectorXd& f = system_.force();
+    const Eigen::VectorXd& g = nonlinear_->internal_force();
+    const double scale = f.norm() + dx_.norm() + g.norm();
+    rhs_ = f - dx_ - g;
+    const double r = rhs_.norm();
+    const double relative = scale > 0.0 ? r / scale : 0.0;
+    residuals_[residual_count_++] = relative;
+    if (relative <= opt.tolerance) return;
+    if (it == opt.max_iterations || !std::isfinite(relative)) {
+      throw NewtonConvergenceError(t_new, it, relative, opt.tolerance);
+    }
+    solver_.set_matrix(1.0, M, c_c, system_.damping(), c_k, system_.stiffness());
+    solver_.solve(rhs_, dx_);
+    x_ += dx_;
+    ++newton_iterations_;
+  }
 }
 
 }  // namespace vmbeam::dyn

@@ -1,7 +1,9 @@
 // Newmark, HHT-alpha and generalized-alpha: one implicit scheme with four coefficients.
 #pragma once
 
+#include <span>
 #include <string_view>
+#include <vector>
 
 #include "dynamics/integrators/effective_solver.h"
 #include "dynamics/integrators/integrator.h"
@@ -61,23 +63,36 @@ class GeneralizedAlpha final : public Integrator {
   void initialize(double t0, const Eigen::VectorXd& u0, const Eigen::VectorXd& v0) override;
   /// One step: Newmark predictors, update(t + dt), one solve with
   /// S = M + gamma' dt C + beta' dt^2 K (gamma', beta' = gamma, beta times
-  /// (1 - alpha_f)/(1 - alpha_m)), correctors.
+  /// (1 - alpha_f)/(1 - alpha_m)), correctors. A StateDependentSystem is solved for a_{n+1}
+  /// by Newton's method on r(a) = f - M a - g(u* + beta' dt^2 a, v* + gamma' dt a) with the
+  /// tangent S above (Hughes 2000, Sec. 9.3.2 for Newmark; Chung & Hulbert 1993, Sec. 4),
+  /// to options().newton; a step that does not converge throws NewtonConvergenceError.
   void step(double& t, double dt) override;
   /// +infinity, or Omega_crit / omega_max for a conditionally stable Newmark (2 beta < gamma).
   double stability_limit() const override;
   /// Work counters of the effective-matrix solver.
-  SolverStats solver_stats() const override { return solver_.stats(); }
+  SolverStats solver_stats() const override;
 
   /// The coefficients in force.
   const AlphaCoefficients& coefficients() const { return c_; }
   /// The algorithmic acceleration b_n that Newmark's update uses (equals a() for Newmark).
   const Eigen::VectorXd& algorithmic_acceleration() const { return b_; }
+  /// The relative residuals (NewtonOptions::tolerance's measure) of the last step's Newton
+  /// iterates, the first at the initial guess a_n; empty for a linear system.
+  std::span<const double> newton_residuals() const { return {residuals_.data(), residual_count_}; }
 
  private:
+  void newton_solve(double t_new, double c_c, double c_k);
+
+  std::vector<double> residuals_;    // sized once: max_iterations + 1
+  std::size_t residual_count_ = 0;
+  long newton_iterations_ = 0;
+  Eigen::VectorXd u_star_, v_star_, dx_;
   AlphaCoefficients c_;
   std::string_view name_;
   double omega_crit_;  // critical omega*dt; +infinity if unconditionally stable
   EffectiveSolver solver_;
+  StateDependentSystem* nonlinear_;  // the system, if its matrices depend on the state
   Eigen::VectorXd b_, w_, rhs_, x_;
 };
 

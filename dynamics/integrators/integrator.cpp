@@ -25,9 +25,27 @@ std::string stability_message(double dt, double limit, double t, double omega_ma
 StabilityLimitError::StabilityLimitError(double dt, double limit, double t, double omega_max)
     : std::runtime_error(stability_message(dt, limit, t, omega_max)), dt_(dt), limit_(limit) {}
 
+NewtonConvergenceError::NewtonConvergenceError(double t, int iterations, double residual,
+                                               double tolerance)
+    : std::runtime_error("Newton's iteration did not converge in the step to t = " +
+                         numerics::number_text(t) + ": relative residual " +
+                         numerics::number_text(residual) + " after " + std::to_string(iterations) +
+                         " iterations (tolerance " + numerics::number_text(tolerance) +
+                         "); reduce the time step"),
+      t_(t),
+      iterations_(iterations),
+      residual_(residual) {}
+
 void validate(const IntegratorOptions& options) {
   if (!(options.safety > 0.0 && options.safety <= 1.0)) {
     throw numerics::ParameterError("safety", options.safety, "must lie in (0, 1]");
+  }
+  if (!(options.newton.tolerance > 0.0)) {
+    throw numerics::ParameterError("newton.tolerance", options.newton.tolerance, "must be positive");
+  }
+  if (options.newton.max_iterations < 1) {
+    throw numerics::ParameterError("newton.max_iterations", options.newton.max_iterations,
+                                   "must be at least 1");
   }
 }
 

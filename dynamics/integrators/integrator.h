@@ -24,16 +24,47 @@ class StabilityLimitError : public std::runtime_error {
   double limit_;
 };
 
+/// A Newton iteration of an implicit step on a StateDependentSystem did not converge.
+class NewtonConvergenceError : public std::runtime_error {
+ public:
+  /// The message names the time of the step, the iterations and the residual reached.
+  NewtonConvergenceError(double t, int iterations, double residual, double tolerance);
+  /// The time t_{n+1} the step was to reach.
+  double time() const { return t_; }
+  /// Newton iterations taken (the limit).
+  int iterations() const { return iterations_; }
+  /// The relative residual of the last iterate (see NewtonOptions::tolerance).
+  double residual() const { return residual_; }
+
+ private:
+  double t_;
+  int iterations_;
+  double residual_;
+};
+
+/// Newton's method inside an implicit step of a StateDependentSystem (linear systems take
+/// one solve and ignore these).
+struct NewtonOptions {
+  /// Converged when ||f - M a - g(u, v)||_2 <= tolerance (||f||_2 + ||M a||_2 + ||g||_2): the
+  /// residual of the equation of motion relative to the size of its terms.
+  double tolerance = 1e-10;
+  /// Corrections allowed per step; more throw NewtonConvergenceError naming the time.
+  int max_iterations = 20;
+};
+
 /// Options shared by all schemes.
 struct IntegratorOptions {
   /// The linear solves with the effective matrix.
   SolverOptions solver{};
+  /// Newton's iteration for state-dependent systems (implicit schemes).
+  NewtonOptions newton{};
   /// stable_step() = safety * stability_limit(); a margin for the growth of the highest
   /// frequency within a step as the mass burns away.
   double safety = 0.9;
 };
 
-/// Throws numerics::ParameterError naming "safety" unless it lies in (0, 1].
+/// Throws numerics::ParameterError naming "safety" unless it lies in (0, 1], "newton.tolerance"
+/// unless it is positive, "newton.max_iterations" unless it is at least 1.
 void validate(const IntegratorOptions& options);
 
 /// A one-step method for M(t) a + C(t) v + K(t) u = f(t). It owns the state (t, u, v, a) and

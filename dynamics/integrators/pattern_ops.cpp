@@ -43,24 +43,33 @@ void multiply(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& 
 
 void subtract_products(const SparseMatrix& A, const Eigen::VectorXd& x, const SparseMatrix& B,
                        const Eigen::VectorXd& z, Eigen::VectorXd& y) {
-  const int* outer = A.outerIndexPtr();
-  const int* inner = A.innerIndexPtr();
-  const double* a = A.valuePtr();
-  const double* b = B.valuePtr();
-  for (Eigen::Index j = 0; j < A.cols(); ++j) {
-    const double xj = x[j];
-    const double zj = z[j];
-    for (int k = outer[j]; k < outer[j + 1]; ++k) y[inner[k]] -= a[k] * xj + b[k] * zj;
+  const int* __restrict outer = A.outerIndexPtr();
+  const int* __restrict inner = A.innerIndexPtr();
+  const double* __restrict a = A.valuePtr();
+  const double* __restrict b = B.valuePtr();
+  const double* __restrict xs = x.data();
+  const double* __restrict zs = z.data();
+  double* __restrict ys = y.data();
+  const int n = static_cast<int>(A.cols());
+  for (int j = 0; j < n; ++j) {
+    const double xj = xs[j];
+    const double zj = zs[j];
+    const int end = outer[j + 1];
+    for (int k = outer[j]; k < end; ++k) ys[inner[k]] -= a[k] * xj + b[k] * zj;
   }
 }
 
 void subtract_product(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
-  const int* outer = A.outerIndexPtr();
-  const int* inner = A.innerIndexPtr();
-  const double* a = A.valuePtr();
-  for (Eigen::Index j = 0; j < A.cols(); ++j) {
-    const double xj = x[j];
-    for (int k = outer[j]; k < outer[j + 1]; ++k) y[inner[k]] -= a[k] * xj;
+  const int* __restrict outer = A.outerIndexPtr();
+  const int* __restrict inner = A.innerIndexPtr();
+  const double* __restrict a = A.valuePtr();
+  const double* __restrict xs = x.data();
+  double* __restrict ys = y.data();  // y never aliases A's values or x (the callers' contract)
+  const int n = static_cast<int>(A.cols());
+  for (int j = 0; j < n; ++j) {
+    const double xj = xs[j];
+    const int end = outer[j + 1];
+    for (int k = outer[j]; k < end; ++k) ys[inner[k]] -= a[k] * xj;
   }
 }
 

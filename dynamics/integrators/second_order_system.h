@@ -35,9 +35,33 @@ class SecondOrderSystem {
   /// False when C(t) is zero for all t (its values may then be skipped); true is always safe.
   virtual bool has_damping() const { return true; }
 
+  /// True if M, C and K are symmetric for all t (the effective matrix then symmetric
+  /// positive definite): Cholesky backends, which refuse a matrix that is not symmetric.
+  /// False for a skew (gyroscopic) damping or a non-symmetric (follower-load) stiffness: LU
+  /// backends. Read once, when the integrator analyses the pattern.
+  virtual bool symmetric() const { return true; }
+
   /// An upper bound of the highest natural frequency sqrt(lambda_max(K, M)) at the last
   /// update (rad/time), for the explicit stability limit.
   virtual double highest_frequency() const = 0;
+};
+
+}  // namespace vmbeam::dyn
+
+namespace vmbeam::dyn {
+
+/// A system whose matrices depend on the state: M(t) a + g(t, u, v) = f(t). The implicit
+/// integrators solve each step by Newton's method, refilling at every iterate (u, v):
+/// damping() and stiffness() are then the tangents C_T = dg/dv and K_T = dg/du, and
+/// internal_force() is g itself (for a linear system g = C v + K u). M depends on t only.
+class StateDependentSystem : public SecondOrderSystem {
+ public:
+  /// Refills M(t), f(t), g(t, u, v) and the tangents C_T, K_T in place (no allocation,
+  /// pattern unchanged).
+  virtual void update(double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v) = 0;
+  /// g(t, u, v) at the last update.
+  virtual const Eigen::VectorXd& internal_force() const = 0;
+  using SecondOrderSystem::update;
 };
 
 }  // namespace vmbeam::dyn

@@ -1,5 +1,6 @@
 vmbeam_add_test(fem_unit_tests LABEL unit
   SOURCES test_mass_matrices.cpp test_modal_checks.cpp test_mode_shapes.cpp
+          test_shift_invert_indefinite.cpp
   LIBS vmbeam_fem)
 vmbeam_add_test(fem_verification_tests LABEL verification
   SOURCES test_frequencies.cpp

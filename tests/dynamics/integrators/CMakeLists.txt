@@ -1,11 +1,11 @@
 # Tests of vmbeam_integrators. Suite names start with "Integrators" (ctest -R Integrators).
 vmbeam_add_test(integrators_unit_tests LABEL unit
   SOURCES test_effective_solver.cpp test_symmetry_check.cpp test_central_difference.cpp
-          test_make_integrator.cpp
+          test_make_integrator.cpp test_linear_solver.cpp
   LIBS vmbeam_integrators)
 
 vmbeam_add_test(integrators_verification_tests LABEL verification
-  SOURCES test_bessel_convergence.cpp test_energy_dissipation.cpp
+  SOURCES test_bessel_convergence.cpp test_energy_dissipation.cpp test_gyroscopic_newton.cpp
   LIBS vmbeam_integrators)
 
 # Counts malloc calls inside time steps by interposing malloc in this executable only.

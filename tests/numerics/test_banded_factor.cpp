@@ -1,0 +1,108 @@
+// The band factorizations: this file's small-bandwidth kernels against LAPACK's routines and
+// a dense factorization, and failed pivots reported with their index.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <vector>
+
+#include "numerics/banded_factor.h"
+#include "numerics/klu_factor.h"
+
+namespace vmbeam::numerics {
+namespace {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+// A symmetric positive definite band, half-bandwidth kd, with a pattern that leaves some band
+// places empty (as the beam's theta rows do): A = B B^T + n I restricted to the band.
+SparseMatrix spd_band(int n, int kd, bool holes) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (int j = 0; j < n; ++j) {
+    t.emplace_back(j, j, 2.0 * kd + 2.0 + std::cos(j));
+    for (int i = j + 1; i <= std::min(n - 1, j + kd); ++i) {
+      if (holes && (j % 2 == 1) && i - j == kd) continue;
+      const double v = std::sin(0.3 + i + 2.0 * j);
+      t.emplace_back(i, j, v);
+      t.emplace_back(j, i, v);
+    }
+  }
+  SparseMatrix A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  A.makeCompressed();
+  return A;
+}
+
+// For half-bandwidths 0 to 5 (the kernels' 0 to 4 and LAPACK beyond), both kernels and the
+// dense LL^T give the same solution to 1e-14 relative, over three refactorizations of
+// changed values (the band keeps no stale fill).
+TEST(NumericsBandedFactor, KernelsAgreeWithLapackAndDense) {
+  for (int kd = 0; kd <= 5; ++kd) {
+    for (bool holes : {false, true}) {
+      SparseMatrix A = spd_band(57, kd, holes);
+      BandedFactor mine, lapack;
+      const auto kind = kd <= 1 ? BandedFactor::Kind::tridiagonal : BandedFactor::Kind::cholesky;
+      mine.analyze(A, kind);
+      lapack.analyze(A, kind, BandedFactor::Kernel::lapack);
+      EXPECT_EQ(mine.uses_lapack(), kd > 4);
+      EXPECT_TRUE(lapack.uses_lapack());
+      for (int round = 0; round < 3; ++round) {
+        for (int p = 0; p < A.nonZeros(); ++p) A.valuePtr()[p] *= 1.0 + 0.01 * round;
+        ASSERT_EQ(mine.factorize(A), 0);
+        ASSERT_EQ(lapack.factorize(A), 0);
+        const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(57, -2.0, 3.0);
+        Eigen::VectorXd x(57), y(57);
+        mine.solve(b, x);
+        lapack.solve(b, y);
+        const Eigen::VectorXd z = Eigen::MatrixXd(A).llt().solve(b);
+        EXPECT_LT((x - z).norm() / z.norm(), 1e-14) << "kd " << kd;
+        EXPECT_LT((y - z).norm() / z.norm(), 1e-14) << "kd " << kd;
+      }
+    }
+  }
+}
+
+// An indefinite band: the first non-positive pivot is reported (1-based), by both kernels.
+TEST(NumericsBandedFactor, IndefiniteBandReportsItsPivot) {
+  for (int kd : {1, 3, 6}) {
+    SparseMatrix A = spd_band(30, kd, false);
+    A.coeffRef(17, 17) = -50.0;  // the leading minors up to 17 stay positive definite
+    for (auto kernel : {BandedFactor::Kernel::automatic, BandedFactor::Kernel::lapack}) {
+      BandedFactor f;
+      f.analyze(A, kd == 1 ? BandedFactor::Kind::tridiagonal : BandedFactor::Kind::cholesky, kernel);
+      EXPECT_EQ(f.factorize(A), 18) << "kd " << kd;
+      Eigen::VectorXd x(30);
+      EXPECT_THROW(f.solve(Eigen::VectorXd::Ones(30), x), std::logic_error);
+    }
+  }
+}
+
+// A general band through dgbtrf and KLU against Eigen's dense LU.
+TEST(NumericsBandedFactor, GeneralBandLuAndKlu) {
+  const int n = 40;
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, n);
+  for (int j = 0; j < n; ++j)
+    for (int i = std::max(0, j - 3); i <= std::min(n - 1, j + 2); ++i)
+      D(i, j) = i == j ? 0.5 : std::cos(1.0 + 2.0 * i - j);  // pivoting needed
+  const SparseMatrix A = D.sparseView();
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
+  const Eigen::VectorXd z = D.partialPivLu().solve(b);
+  BandedFactor lu;
+  lu.analyze(A, BandedFactor::Kind::lu);
+  EXPECT_EQ(lu.band().lower, 2);
+  EXPECT_EQ(lu.band().upper, 3);
+  ASSERT_EQ(lu.factorize(A), 0);
+  Eigen::VectorXd x(n);
+  lu.solve(b, x);
+  EXPECT_LT((x - z).norm() / z.norm(), 1e-12);
+  KluFactor klu;
+  klu.analyze(A);
+  ASSERT_EQ(klu.factorize(A), 0);
+  ASSERT_EQ(klu.factorize(A), 0);  // the refactorization with the first pivot sequence
+  EXPECT_EQ(klu.pivoting_factorizations(), 1);
+  klu.solve(b, x);
+  EXPECT_LT((x - z).norm() / z.norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace vmbeam::numerics
