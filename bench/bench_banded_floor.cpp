@@ -16,6 +16,7 @@
 #include "dynamics/rocket_loads.h"
 #include "fem/body.h"
 #include "fluid/flow_model.h"
+#include "numerics/banded_factor.h"
 
 extern "C" {
 void dpttrf_(const int* n, double* d, double* e, int* info);
@@ -72,6 +73,7 @@ struct Row {
   long steps = 0;
   double us_axial = 0.0, us_lateral = 0.0;
   double us() const { return us_axial + us_lateral; }
+  double us_kernel = 0.0;  // the same work through numerics::BandedFactor's own kernels
 };
 
 // Each step refills S = s M + c K with a mass scale s that changes every step (the burn),
@@ -147,8 +149,38 @@ Row run(int elements, double seconds) {
     }
   }
   if (info != 0) std::fprintf(stderr, "vmbeam_banded_floor: LAPACK info %d\n", info);
+
+  // The same refill, factorization and solve through vmbeam's band kernels (S formed on the
+  // sparse pattern, as the effective solver does, then copied to the band).
+  dyn::SparseMatrix Sa = axial.mass(), Sl = lateral.mass();
+  numerics::BandedFactor fa, fl;
+  fa.analyze(Sa, numerics::BandedFactor::Kind::tridiagonal);
+  fl.analyze(Sl, numerics::BandedFactor::Kind::cholesky);
+  Eigen::VectorXd rhs_a = Eigen::VectorXd::Ones(na), rhs_l = Eigen::VectorXd::Ones(nl);
+  Eigen::VectorXd sol_a(na), sol_l(nl);
+  auto form = [&](dyn::SparseMatrix& S, const dyn::SparseMatrix& M, const dyn::SparseMatrix& K) {
+    double* v = S.valuePtr();
+    const double* m = M.valuePtr();
+    const double* k = K.valuePtr();
+    for (Eigen::Index p = 0; p < S.nonZeros(); ++p) v[p] = s * m[p] + c_k * k[p];
+  };
+  double best_kernel = std::numeric_limits<double>::infinity();
+  for (long b = 0; b < batches; ++b) {
+    const auto c0 = Clock::now();
+    for (long k = 0; k < batch; ++k) {
+      s *= 1.0 - 1e-7;
+      form(Sa, axial.mass(), axial.stiffness());
+      if (fa.factorize(Sa) != 0) std::fprintf(stderr, "vmbeam_banded_floor: axial pivot\n");
+      fa.solve(rhs_a, sol_a);
+      form(Sl, lateral.mass(), lateral.stiffness());
+      if (fl.factorize(Sl) != 0) std::fprintf(stderr, "vmbeam_banded_floor: lateral pivot\n");
+      fl.solve(rhs_l, sol_l);
+    }
+    best_kernel = std::min(best_kernel, std::chrono::duration<double>(Clock::now() - c0).count());
+  }
   r.us_axial = 1e6 * best_axial / batch;
   r.us_lateral = 1e6 * best_lateral / batch;
+  r.us_kernel = 1e6 * best_kernel / batch;
   return r;
 }
 
@@ -162,13 +194,14 @@ int main(int argc, char** argv) {
   app.add_option("--seconds", seconds, "timed wall time per size")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   std::printf("Banded floor: per step, refill S = s M + c K, factor and solve, axial (dpttrf/dpttrs) and "
-              "lateral (dpbtrf/dpbtrs, kd = 3); fastest of 10 batches\n");
-  std::printf("%9s %10s %10s %10s %10s %14s\n", "elements", "steps", "us/step", "axial us", "lateral us",
-              "ns/elem-step");
+              "lateral (dpbtrf/dpbtrs, kd = 3); fastest of 10 batches. kernel us: the same through "
+              "numerics::BandedFactor's own L D L^T kernels\n");
+  std::printf("%9s %10s %10s %10s %10s %14s %12s\n", "elements", "steps", "us/step", "axial us", "lateral us",
+              "ns/elem-step", "kernel us");
   for (int n : sizes) {
     const Row r = run(n, seconds);
-    std::printf("%9d %10ld %10.3f %10.3f %10.3f %14.2f\n", r.elements, r.steps, r.us(), r.us_axial,
-                r.us_lateral, 1e3 * r.us() / r.elements);
+    std::printf("%9d %10ld %10.3f %10.3f %10.3f %14.2f %12.3f\n", r.elements, r.steps, r.us(), r.us_axial,
+                r.us_lateral, 1e3 * r.us() / r.elements, r.us_kernel);
     std::fflush(stdout);
   }
   return 0;

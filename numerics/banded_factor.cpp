@@ -171,15 +171,18 @@ namespace {
 // One column j of the band L D L^T (right-looking, as dpbtf2 but without the square roots):
 // w = A(j+1 : j+kn, j) as updated so far, A(j+1+r, j+1+c) -= w_r w_c / d_j for c <= r, then
 // l = w / d_j. Columns are KD + 1 apart in ab; kn < KD only in the last KD columns.
-template <int KD>
-inline void eliminate_column(double* __restrict col, double inv, int kn) {
+template <int KD, int KN>
+inline void eliminate_column(double* col, double inv, int kn) {
   constexpr int ld = KD + 1;
-  for (int c = 1; c <= kn; ++c) {
-    double* __restrict target = col + static_cast<std::size_t>(c) * ld;  // (j + c, j + c) on
-    const double t = col[c] * inv;
-    for (int r = c; r <= kn; ++r) target[r - c] -= col[r] * t;
+  const int m = KN >= 0 ? KN : kn;  // KN >= 0: a compile-time count, the loops unroll
+  double w[KD + 1];
+  for (int r = 1; r <= m; ++r) w[r] = col[r];
+  for (int c = 1; c <= m; ++c) {
+    double* target = col + static_cast<std::size_t>(c) * ld;  // (j + c, j + c) on
+    const double t = w[c] * inv;
+    for (int r = c; r <= m; ++r) target[r - c] -= w[r] * t;
   }
-  for (int r = 1; r <= kn; ++r) col[r] *= inv;
+  for (int r = 1; r <= m; ++r) col[r] = w[r] * inv;
 }
 
 }  // namespace
@@ -200,8 +203,8 @@ int BandedFactor::factor_band() {
     if (!(col[0] > 0.0)) return j + 1;
     const double inv = 1.0 / col[0];
     inv_d[j] = inv;
-    if (j < interior) eliminate_column<KD>(col, inv, KD);  // KD a constant: unrolled
-    else eliminate_column<KD>(col, inv, n_ - 1 - j);
+    if (j < interior) eliminate_column<KD, KD>(col, inv, KD);
+    else eliminate_column<KD, -1>(col, inv, n_ - 1 - j);
   }
   return 0;
 }

@@ -20,16 +20,24 @@ std::string matrix_description(const std::string& matrix) {
   return "the effective matrix S = c_m M + c_c C + c_k K";
 }
 
-std::uint64_t bits(double x) {
-  std::uint64_t b;
-  std::memcpy(&b, &x, sizeof b);
-  return b;
-}
 
 // max(|a|, |b|, sqrt|d_i| sqrt|d_j|): the scale an entry pair (a, b) is judged against (the
 // square roots taken apart so that large diagonals do not overflow).
 double entry_scale(double a, double b, double d_i, double d_j) {
   return std::max({std::abs(a), std::abs(b), std::sqrt(std::abs(d_i)) * std::sqrt(std::abs(d_j))});
+}
+
+// s = c_m m + c_c c + c_k k over the value arrays, with only the terms flagged.
+template <bool UseM, bool UseC, bool UseK>
+void combine(double* __restrict s, Eigen::Index nnz, double c_m, const double* __restrict m, double c_c,
+             const double* __restrict c, double c_k, const double* __restrict k) {
+  for (Eigen::Index i = 0; i < nnz; ++i) {
+    double value = 0.0;
+    if constexpr (UseM) value += c_m * m[i];
+    if constexpr (UseC) value += c_c * c[i];
+    if constexpr (UseK) value += c_k * k[i];
+    s[i] = value;
+  }
 }
 
 }  // namespace
@@ -106,9 +114,16 @@ void EffectiveSolver::analyze(const SparseMatrix& pattern, bool symmetric) {
       } else if (const int q = position(j, i); q < 0) {
         unmirrored_.push_back(p);
       } else if (i < j) {
-        pairs_.push_back({p, q, i, j});
+        pairs_.push_back({p, q, -1, -1});
       }
     }
+  }
+  all_diagonals_ = true;
+  for (MirrorPair& pq : pairs_) {
+    const auto [i, j] = row_col(pq.p);
+    pq.dp = diagonal_[i];
+    pq.dq = diagonal_[j];
+    all_diagonals_ = all_diagonals_ && pq.dp >= 0 && pq.dq >= 0;
   }
   r_.setZero(n);
   z_.setZero(n);
@@ -148,12 +163,18 @@ void EffectiveSolver::set_matrix(double c_m, const SparseMatrix& M, double c_c,
   const double* m = M.valuePtr();
   const double* c = C.valuePtr();
   const double* k = K.valuePtr();
-  for (Eigen::Index i = 0; i < nnz; ++i) {
-    double value = 0.0;
-    if (c_m != 0.0) value += c_m * m[i];
-    if (c_c != 0.0) value += c_c * c[i];
-    if (c_k != 0.0) value += c_k * k[i];
-    s[i] = value;
+  // One loop per combination of non-zero coefficients, so that each vectorizes (a skipped
+  // term is not read: 0 * inf would be a NaN).
+  const int terms = (c_m != 0.0 ? 1 : 0) | (c_c != 0.0 ? 2 : 0) | (c_k != 0.0 ? 4 : 0);
+  switch (terms) {
+    case 0: std::fill(s, s + nnz, 0.0); break;
+    case 1: combine<true, false, false>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    case 2: combine<false, true, false>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    case 3: combine<true, true, false>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    case 4: combine<false, false, true>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    case 5: combine<true, false, true>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    case 6: combine<false, true, true>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    default: combine<true, true, true>(s, nnz, c_m, m, c_c, c, c_k, k); break;
   }
   coefficients_[0] = c_m;
   coefficients_[1] = c_c;
@@ -175,35 +196,31 @@ void EffectiveSolver::set_matrix(double c_m, const SparseMatrix& M, double c_c,
   if (refused_) throw_asymmetry(c_m, M, c_c, C, c_k, K);
 }
 
-// A pass over the mirrored pairs (and the entries without a mirror, against zero). Exact
-// equality, what a symmetric assembly gives, is decided first; the scale is formed only for a
-// pair that differs. A NaN passes here (and fails the factorization).
+// One branch-free pass over the mirrored pairs: |a - b| <= tol max(|a|, |b|, sqrt|d_i d_j|),
+// compared in squares (no square root, no division; values below 1e150 do not overflow), then
+// the entries without a mirror against zero. A NaN passes here (and fails the factorization).
 bool EffectiveSolver::symmetric() const {
-  const double* s = S_.valuePtr();
-  // Branch-free first pass on the bit patterns (the common case is exact symmetry: an XOR
-  // and an OR per pair); the tolerance only decides when some pair differs.
-  std::uint64_t differ = 0;
-  for (const MirrorPair& pq : pairs_) differ |= bits(s[pq.p]) ^ bits(s[pq.q]);
-  for (int p : unmirrored_) differ |= bits(s[p]);
-  if (differ == 0) return true;
-  // Round-off asymmetry passes the entry's own scale, |a - b| <= tol max(|a|, |b|), in a
-  // branch-free pass; only if some pair fails that is the diagonal term of the scale
-  // (relative_asymmetry()'s test, without its search for the row and column) consulted.
-  const double tol = options_.symmetry_tolerance;
-  bool own_scale = true;
-  for (const MirrorPair& pq : pairs_) {
-    const double a = s[pq.p], b = s[pq.q];
-    own_scale &= std::abs(a - b) <= tol * std::max(std::abs(a), std::abs(b));
-  }
-  if (!own_scale) {
+  const double* __restrict s = S_.valuePtr();
+  const double tol2 = options_.symmetry_tolerance * options_.symmetry_tolerance;
+  bool fail = false;
+  if (all_diagonals_) {
+    const std::size_t count = pairs_.size();
+    const MirrorPair* __restrict pairs = pairs_.data();
+    for (std::size_t k = 0; k < count; ++k) {
+      const double a = s[pairs[k].p], b = s[pairs[k].q];
+      const double d = std::abs(s[pairs[k].dp] * s[pairs[k].dq]);
+      const double e = a - b;
+      fail |= e * e > tol2 * std::max(std::max(a * a, b * b), d);
+    }
+  } else {
     for (const MirrorPair& pq : pairs_) {
       const double a = s[pq.p], b = s[pq.q];
-      if (a == b) continue;
-      const double d_i = diagonal_[pq.i] >= 0 ? s[diagonal_[pq.i]] : 0.0;
-      const double d_j = diagonal_[pq.j] >= 0 ? s[diagonal_[pq.j]] : 0.0;
-      if (std::abs(a - b) > tol * entry_scale(a, b, d_i, d_j)) return false;
+      const double d = (pq.dp >= 0 && pq.dq >= 0) ? s[pq.dp] * s[pq.dq] : 0.0;
+      const double scale2 = std::max({a * a, b * b, std::abs(d)});
+      fail |= (a - b) * (a - b) > tol2 * scale2;
     }
   }
+  if (fail) return false;
   for (int p : unmirrored_) {
     if (s[p] != 0.0 && relative_asymmetry(s, p, -1) > options_.symmetry_tolerance) return false;
   }

@@ -168,11 +168,12 @@ class EffectiveSolver {
   RefactorPolicy policy_ = RefactorPolicy::every_change;
   std::unique_ptr<LinearSolver> factor_;
   bool check_symmetry_ = true;  // the backend reads one triangle of S
+  bool all_diagonals_ = true;   // every mirrored pair's two diagonal entries are stored
   SparseMatrix S_;                   // current effective matrix, shared pattern
   Eigen::VectorXd factored_values_;  // values of S at the last factorization
   struct MirrorPair {
     int p, q;  // value positions of (i, j), i < j, and of its mirror (j, i)
-    int i, j;  // row and column of p
+    int dp, dq;  // value positions of (i, i) and (j, j), or -1
   };
   std::vector<MirrorPair> pairs_;   // every mirrored off-diagonal pair once
   std::vector<int> unmirrored_;     // off-diagonal entries whose mirror is not in the pattern

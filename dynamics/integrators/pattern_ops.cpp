@@ -54,8 +54,15 @@ void subtract_products(const SparseMatrix& A, const Eigen::VectorXd& x, const Sp
   for (int j = 0; j < n; ++j) {
     const double xj = xs[j];
     const double zj = zs[j];
-    const int end = outer[j + 1];
-    for (int k = outer[j]; k < end; ++k) ys[inner[k]] -= a[k] * xj + b[k] * zj;
+    const int begin = outer[j], end = outer[j + 1];
+    if (begin == end) continue;
+    const int first = inner[begin];
+    if (inner[end - 1] - first == end - 1 - begin) {  // contiguous rows, as subtract_product
+      double* __restrict yy = ys + first;
+      for (int t = 0; t < end - begin; ++t) yy[t] -= a[begin + t] * xj + b[begin + t] * zj;
+    } else {
+      for (int k = begin; k < end; ++k) ys[inner[k]] -= a[k] * xj + b[k] * zj;
+    }
   }
 }
 
@@ -68,8 +75,18 @@ void subtract_product(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::Ve
   const int n = static_cast<int>(A.cols());
   for (int j = 0; j < n; ++j) {
     const double xj = xs[j];
-    const int end = outer[j + 1];
-    for (int k = outer[j]; k < end; ++k) ys[inner[k]] -= a[k] * xj;
+    const int begin = outer[j], end = outer[j + 1];
+    if (begin == end) continue;
+    const int first = inner[begin];
+    if (inner[end - 1] - first == end - 1 - begin) {
+      // Rows first .. first + count - 1 in order (every column of a chain's band): no index
+      // loads, and the compiler may vectorize.
+      double* __restrict yy = ys + first;
+      const double* __restrict aa = a + begin;
+      for (int t = 0; t < end - begin; ++t) yy[t] -= aa[t] * xj;
+    } else {
+      for (int k = begin; k < end; ++k) ys[inner[k]] -= a[k] * xj;
+    }
   }
 }
 

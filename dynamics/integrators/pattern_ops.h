@@ -16,11 +16,11 @@ void require_shared_pattern(const SparseMatrix& M, const SparseMatrix& C, const 
 /// y = A x (A in full symmetric or general storage).
 void multiply(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y);
 
-/// y -= A x + B z in one pass over the shared index arrays of A and B.
+/// y -= A x + B z in one pass over the shared index arrays of A and B (y aliases neither).
 void subtract_products(const SparseMatrix& A, const Eigen::VectorXd& x, const SparseMatrix& B,
                        const Eigen::VectorXd& z, Eigen::VectorXd& y);
 
-/// y -= A x.
+/// y -= A x (y must not alias x).
 void subtract_product(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y);
 
 /// x' A x, without a work vector.
