@@ -12,3 +12,9 @@ add_executable(vmbeam_bench_grains bench_grain_step.cpp ${PROJECT_SOURCE_DIR}/te
 target_link_libraries(vmbeam_bench_grains
   PRIVATE vmbeam_dynamics CLI11::CLI11 vmbeam_warnings)
 target_include_directories(vmbeam_bench_grains PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/counting_malloc.h
+
+# vmbeam_banded_floor: LAPACK's band routines called directly on the same matrices, the floor
+# that vmbeam_bench's step is read against (bench/run_solver_bench.sh runs both).
+add_executable(vmbeam_banded_floor bench_banded_floor.cpp)
+target_link_libraries(vmbeam_banded_floor
+  PRIVATE vmbeam_dynamics CLI11::CLI11 LAPACK::LAPACK vmbeam_warnings)

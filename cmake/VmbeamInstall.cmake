@@ -25,5 +25,5 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/vmbeamConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/vmbeamConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/vmbeamConfig.cmake ${PROJECT_BINARY_DIR}/vmbeamConfigVersion.cmake
-              ${PROJECT_SOURCE_DIR}/cmake/FindCHOLMOD.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/FindCHOLMOD.cmake ${PROJECT_SOURCE_DIR}/cmake/FindKLU.cmake
         DESTINATION ${vmbeam_cmake_dir})

@@ -6,7 +6,6 @@
 #include <cstring>
 #include <string>
 
-#include "numerics/cholmod_factor.h"
 #include "numerics/number_text.h"
 #include "dynamics/integrators/pattern_ops.h"
 
@@ -21,16 +20,24 @@ std::string matrix_description(const std::string& matrix) {
   return "the effective matrix S = c_m M + c_c C + c_k K";
 }
 
-std::uint64_t bits(double x) {
-  std::uint64_t b;
-  std::memcpy(&b, &x, sizeof b);
-  return b;
-}
 
 // max(|a|, |b|, sqrt|d_i| sqrt|d_j|): the scale an entry pair (a, b) is judged against (the
 // square roots taken apart so that large diagonals do not overflow).
 double entry_scale(double a, double b, double d_i, double d_j) {
   return std::max({std::abs(a), std::abs(b), std::sqrt(std::abs(d_i)) * std::sqrt(std::abs(d_j))});
+}
+
+// s = c_m m + c_c c + c_k k over the value arrays, with only the terms flagged.
+template <bool UseM, bool UseC, bool UseK>
+void combine(double* __restrict s, Eigen::Index nnz, double c_m, const double* __restrict m, double c_c,
+             const double* __restrict c, double c_k, const double* __restrict k) {
+  for (Eigen::Index i = 0; i < nnz; ++i) {
+    double value = 0.0;
+    if constexpr (UseM) value += c_m * m[i];
+    if constexpr (UseC) value += c_c * c[i];
+    if constexpr (UseK) value += c_k * k[i];
+    s[i] = value;
+  }
 }
 
 }  // namespace
@@ -46,8 +53,8 @@ NonSymmetricMatrixError::NonSymmetricMatrixError(const std::string& matrix, Eige
           numerics::number_text(mirror_value) + ", a difference of " +
           numerics::number_text(asymmetry) + " of the entry's scale (tolerance " +
           numerics::number_text(tolerance) +
-          "); the symmetric (Cholesky) effective solver would solve a different system, and a "
-          "skew or non-symmetric matrix needs a non-symmetric solver"),
+          "); a Cholesky factor would solve a different system: a system with a skew or "
+          "non-symmetric matrix declares itself non-symmetric, which selects an LU backend"),
       matrix_(matrix),
       row_(row),
       col_(col),
@@ -57,7 +64,7 @@ NonSymmetricMatrixError::NonSymmetricMatrixError(const std::string& matrix, Eige
       tolerance_(tolerance) {}
 
 EffectiveSolver::EffectiveSolver(const SolverOptions& options)
-    : options_(options), factor_(std::make_unique<numerics::CholmodFactor>()) {
+    : options_(options) {
   if (!(options_.pcg_tolerance > 0.0)) {
     throw std::invalid_argument("SolverOptions.pcg_tolerance must be positive, got " +
                                 numerics::number_text(options_.pcg_tolerance));
@@ -74,9 +81,11 @@ EffectiveSolver::EffectiveSolver(const SolverOptions& options)
 
 EffectiveSolver::~EffectiveSolver() = default;
 
-bool EffectiveSolver::supernodal() const { return analyzed_ && factor_->supernodal(); }
+bool EffectiveSolver::supernodal() const {
+  return analyzed_ && factor_->backend() == SolverBackend::cholmod && !factor_->cheap_refactorization();
+}
 
-void EffectiveSolver::analyze(const SparseMatrix& pattern) {
+void EffectiveSolver::analyze(const SparseMatrix& pattern, bool symmetric) {
   if (pattern.rows() != pattern.cols() || !pattern.isCompressed()) {
     throw std::invalid_argument(
         "EffectiveSolver::analyze: the pattern must be square and compressed");
@@ -105,19 +114,33 @@ void EffectiveSolver::analyze(const SparseMatrix& pattern) {
       } else if (const int q = position(j, i); q < 0) {
         unmirrored_.push_back(p);
       } else if (i < j) {
-        pairs_.push_back({p, q});
+        pairs_.push_back({p, q, -1, -1});
       }
     }
+  }
+  all_diagonals_ = true;
+  for (MirrorPair& pq : pairs_) {
+    const auto [i, j] = row_col(pq.p);
+    pq.dp = diagonal_[i];
+    pq.dq = diagonal_[j];
+    all_diagonals_ = all_diagonals_ && pq.dp >= 0 && pq.dq >= 0;
   }
   r_.setZero(n);
   z_.setZero(n);
   p_.setZero(n);
   q_.setZero(n);
-  factor_->analyze_full(S_);
+  const SolverBackend backend = options_.backend == SolverBackend::automatic
+                                    ? choose_backend(S_, symmetric)
+                                    : options_.backend;
+  factor_ = make_linear_solver(backend);
+  factor_->analyze(S_);
+  stats_.backend = backend;
+  check_symmetry_ = symmetric_backend(backend);
   policy_ = options_.refactor;
   if (policy_ == RefactorPolicy::automatic) {
-    policy_ = factor_->supernodal() ? RefactorPolicy::when_drifted : RefactorPolicy::every_change;
+    policy_ = factor_->cheap_refactorization() ? RefactorPolicy::every_change : RefactorPolicy::when_drifted;
   }
+  if (!check_symmetry_) policy_ = RefactorPolicy::every_change;  // CG needs an SPD matrix
   analyzed_ = true;
   refused_ = false;
   factored_ = false;
@@ -140,12 +163,18 @@ void EffectiveSolver::set_matrix(double c_m, const SparseMatrix& M, double c_c,
   const double* m = M.valuePtr();
   const double* c = C.valuePtr();
   const double* k = K.valuePtr();
-  for (Eigen::Index i = 0; i < nnz; ++i) {
-    double value = 0.0;
-    if (c_m != 0.0) value += c_m * m[i];
-    if (c_c != 0.0) value += c_c * c[i];
-    if (c_k != 0.0) value += c_k * k[i];
-    s[i] = value;
+  // One loop per combination of non-zero coefficients, so that each vectorizes (a skipped
+  // term is not read: 0 * inf would be a NaN).
+  const int terms = (c_m != 0.0 ? 1 : 0) | (c_c != 0.0 ? 2 : 0) | (c_k != 0.0 ? 4 : 0);
+  switch (terms) {
+    case 0: std::fill(s, s + nnz, 0.0); break;
+    case 1: combine<true, false, false>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    case 2: combine<false, true, false>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    case 3: combine<true, true, false>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    case 4: combine<false, false, true>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    case 5: combine<true, false, true>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    case 6: combine<false, true, true>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    default: combine<true, true, true>(s, nnz, c_m, m, c_c, c, c_k, k); break;
   }
   coefficients_[0] = c_m;
   coefficients_[1] = c_c;
@@ -163,25 +192,35 @@ void EffectiveSolver::set_matrix(double c_m, const SparseMatrix& M, double c_c,
     }
   }
   // A matrix equal to the factored one was checked when it was formed.
-  refused_ = differs_from_factor_ && !symmetric();
+  refused_ = check_symmetry_ && differs_from_factor_ && !symmetric();
   if (refused_) throw_asymmetry(c_m, M, c_c, C, c_k, K);
 }
 
-// A pass over the mirrored pairs (and the entries without a mirror, against zero). Exact
-// equality, what a symmetric assembly gives, is decided first; the scale is formed only for a
-// pair that differs. A NaN passes here (and fails the factorization).
+// One branch-free pass over the mirrored pairs: |a - b| <= tol max(|a|, |b|, sqrt|d_i d_j|),
+// compared in squares (no square root, no division; values below 1e150 do not overflow), then
+// the entries without a mirror against zero. A NaN passes here (and fails the factorization).
 bool EffectiveSolver::symmetric() const {
-  const double* s = S_.valuePtr();
-  // Branch-free first pass on the bit patterns (the common case is exact symmetry: an XOR
-  // and an OR per pair); the tolerance only decides when some pair differs.
-  std::uint64_t differ = 0;
-  for (const MirrorPair& pq : pairs_) differ |= bits(s[pq.p]) ^ bits(s[pq.q]);
-  for (int p : unmirrored_) differ |= bits(s[p]);
-  if (differ == 0) return true;
-  for (const MirrorPair& pq : pairs_) {
-    if (s[pq.p] != s[pq.q] && relative_asymmetry(s, pq.p, pq.q) > options_.symmetry_tolerance)
-      return false;
+  const double* __restrict s = S_.valuePtr();
+  const double tol2 = options_.symmetry_tolerance * options_.symmetry_tolerance;
+  bool fail = false;
+  if (all_diagonals_) {
+    const std::size_t count = pairs_.size();
+    const MirrorPair* __restrict pairs = pairs_.data();
+    for (std::size_t k = 0; k < count; ++k) {
+      const double a = s[pairs[k].p], b = s[pairs[k].q];
+      const double d = std::abs(s[pairs[k].dp] * s[pairs[k].dq]);
+      const double e = a - b;
+      fail |= e * e > tol2 * std::max(std::max(a * a, b * b), d);
+    }
+  } else {
+    for (const MirrorPair& pq : pairs_) {
+      const double a = s[pq.p], b = s[pq.q];
+      const double d = (pq.dp >= 0 && pq.dq >= 0) ? s[pq.dp] * s[pq.dq] : 0.0;
+      const double scale2 = std::max({a * a, b * b, std::abs(d)});
+      fail |= (a - b) * (a - b) > tol2 * scale2;
+    }
   }
+  if (fail) return false;
   for (int p : unmirrored_) {
     if (s[p] != 0.0 && relative_asymmetry(s, p, -1) > options_.symmetry_tolerance) return false;
   }
@@ -211,12 +250,12 @@ void EffectiveSolver::throw_asymmetry(double c_m, const SparseMatrix& M, double 
                                       const SparseMatrix& K) const {
   const double* s = S_.valuePtr();
   double worst = -1.0;
-  MirrorPair at{-1, -1};
+  MirrorPair at{-1, -1, -1, -1};
   auto consider = [&](int p, int q) {
     const double r = relative_asymmetry(s, p, q);
     if (r > worst) {
       worst = r;
-      at = {p, q};
+      at = {p, q, -1, -1};
     }
   };
   for (const MirrorPair& pq : pairs_) consider(pq.p, pq.q);
@@ -257,14 +296,15 @@ bool EffectiveSolver::coefficients_drifted() const {
 }
 
 void EffectiveSolver::refactor() {
-  factor_->factorize_full(S_);
+  const FactorStatus status = factor_->factorize(S_);
   ++stats_.factorizations;
-  if (!factor_->ok()) {
+  if (!status.ok()) {
     factored_ = false;
-    throw LinearSolveError(
-        "effective matrix c_m M + c_c C + c_k K is not positive definite (c_m = " +
-        numerics::number_text(coefficients_[0]) + ", c_c = " + numerics::number_text(coefficients_[1]) +
-        ", c_k = " + numerics::number_text(coefficients_[2]) + ")");
+    throw FactorizationError(
+        factor_->backend(), status.failed_pivot,
+        "the effective matrix c_m M + c_c C + c_k K (c_m = " + numerics::number_text(coefficients_[0]) +
+            ", c_c = " + numerics::number_text(coefficients_[1]) +
+            ", c_k = " + numerics::number_text(coefficients_[2]) + ")");
   }
   factored_values_ = Eigen::Map<const Eigen::VectorXd>(S_.valuePtr(), S_.nonZeros());
   for (int i = 0; i < 3; ++i) factored_coefficients_[i] = coefficients_[i];
@@ -289,7 +329,7 @@ void EffectiveSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
     }
   }
   if (!differs_from_factor_) {
-    factor_->solve_into(b, x);
+    factor_->solve(b, x);
     ++stats_.direct_solves;
     return;
   }
@@ -301,7 +341,7 @@ void EffectiveSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   }
   // The old factor is too far from S to converge in the allowed iterations: refactor now.
   refactor();
-  factor_->solve_into(b, x);
+  factor_->solve(b, x);
   ++stats_.direct_solves;
 }
 
@@ -317,7 +357,7 @@ void EffectiveSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
 bool EffectiveSolver::pcg(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   x.setZero();
   r_ = b;
-  factor_->solve_into(r_, z_);
+  factor_->solve(r_, z_);
   double rz = r_.dot(z_);
   const double rz0 = rz;
   if (!(rz0 > 0.0)) return rz0 == 0.0;  // b = 0 gives x = 0
@@ -330,7 +370,7 @@ bool EffectiveSolver::pcg(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
     const double alpha = rz / pq;
     x.noalias() += alpha * p_;
     r_.noalias() -= alpha * q_;
-    factor_->solve_into(r_, z_);
+    factor_->solve(r_, z_);
     const double rz_new = r_.dot(z_);
     stats_.last_iterations = it;
     stats_.last_error_estimate = std::sqrt(std::max(rz_new, 0.0) / rz0);

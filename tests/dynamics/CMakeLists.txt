@@ -18,3 +18,7 @@ vmbeam_add_test(dynamics_moving_mass_tests LABEL verification
 vmbeam_add_test(dynamics_fe_galerkin_tests LABEL verification
   SOURCES test_fe_galerkin.cpp
   LIBS vmbeam_app)
+
+vmbeam_add_test(dynamics_solver_backend_tests LABEL verification
+  SOURCES test_solver_backends.cpp
+  LIBS vmbeam_dynamics)
