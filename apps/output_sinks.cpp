@@ -9,13 +9,13 @@
 
 namespace vmbeam::app {
 
-HistorySink::HistorySink(const OutputFolder& folder) : file_(folder.create("history.csv")) {
+HistorySink::HistorySink(const OutputFolder& folder, std::string name)
+    : name_(std::move(name)), file_(folder.create(name_)) {
   file_.precision(12);
   file_.write(history_header() + "\n");
 }
 
-void HistorySink::observe(const dyn::TransientView& v) {
-  const HistoryRow row = sample_history(v);
+void HistorySink::add(const HistoryRow& row) {
   file_.write([&](std::ostream& os) { write_history_row(os, row); });
 }
 

@@ -1,4 +1,4 @@
-// The transient's output files as a list of sinks, each fed by the observer at every output time.
+// The output files as sinks, fed by the transient's observer (run, compare) or by the series.
 #pragma once
 
 #include <memory>
@@ -7,6 +7,7 @@
 
 #include "apps/checked_file.h"
 #include "apps/deck.h"
+#include "apps/field_sampling.h"
 #include "apps/output_folder.h"
 #include "apps/vtk_writer.h"
 #include "dynamics/rocket_transient.h"
@@ -27,23 +28,32 @@ class OutputSink {
   virtual std::string files() const = 0;
 };
 
-/// history.csv: one row per output time (README "history.csv").
+/// history.csv (or another name: compare writes two): one row per output time (README
+/// "history.csv"), from the transient's view or from a row the series computed.
 class HistorySink final : public OutputSink {
  public:
-  explicit HistorySink(const OutputFolder& folder);
-  void observe(const dyn::TransientView& v) override;
+  explicit HistorySink(const OutputFolder& folder, std::string name = "history.csv");
+  void observe(const dyn::TransientView& v) override { add(sample_history(v)); }
+  void add(const HistoryRow& row);
   void close() override { file_.close(); }
-  std::string files() const override { return "history.csv"; }
+  std::string files() const override { return name_; }
 
  private:
+  std::string name_;
   CheckedFile file_;
 };
 
-/// shapes.csv: the nodal fields at the shape times.
+/// shapes.csv: the nodal fields at the shape times, from the transient's view or from rows
+/// the series writes.
 class ShapesSink final : public OutputSink {
  public:
   explicit ShapesSink(const OutputFolder& folder);
   void observe(const dyn::TransientView& v) override;
+  /// Rows t, x, u, y, P written by `put(stream)` (the series' nodal fields at one time).
+  template <class Put>
+  void add_rows(Put&& put) {
+    file_.write(std::forward<Put>(put));
+  }
   void close() override { file_.close(); }
   std::string files() const override { return "shapes.csv"; }
 

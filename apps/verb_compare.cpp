@@ -3,11 +3,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/checked_file.h"
 #include "apps/compare_measures.h"
 #include "apps/field_sampling.h"
 #include "apps/interrupt.h"
 #include "apps/output_folder.h"
+#include "apps/output_sinks.h"
 #include "apps/series_setup.h"
 #include "apps/transient_setup.h"
 #include "apps/verbs.h"
@@ -27,12 +27,8 @@ int verb_compare(const Deck& deck, const VerbOptions& opt) {
   TransientSetup fe(deck);
   const InterruptGuard interrupts;  // see verb_run.cpp
   OutputFolder folder(opt.output());
-  CheckedFile h_fe = folder.create("history_fe.csv");
-  CheckedFile h_se = folder.create("history_series.csv");
-  h_fe.precision(12);
-  h_se.precision(12);
-  h_fe.write(history_header() + "\n");
-  h_se.write(history_header() + "\n");
+  HistorySink h_fe(folder, "history_fe.csv");
+  HistorySink h_se(folder, "history_series.csv");
 
   const double e_static = series.static_elongation();
   ElongationTracker tr_fe(e_static), tr_se(e_static);
@@ -40,8 +36,8 @@ int verb_compare(const Deck& deck, const VerbOptions& opt) {
   const auto output = [&](const dyn::TransientView& v) {
     const HistoryRow a = sample_history(v);
     const HistoryRow b = series.row(v.t);
-    h_fe.write([&](std::ostream& os) { write_history_row(os, a); });
-    h_se.write([&](std::ostream& os) { write_history_row(os, b); });
+    h_fe.add(a);
+    h_se.add(b);
     tr_fe.add(a.t, a.elongation);
     tr_se.add(b.t, b.elongation);
     elong.t.push_back(a.t);

@@ -3,10 +3,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/checked_file.h"
 #include "apps/interrupt.h"
 #include "apps/model_builder.h"
 #include "apps/output_folder.h"
+#include "apps/output_sinks.h"
 #include "apps/series_setup.h"
 #include "apps/verbs.h"
 
@@ -20,20 +20,16 @@ int verb_series(const Deck& deck, const VerbOptions& opt) {
 
   const InterruptGuard interrupts;  // see verb_run.cpp
   OutputFolder folder(opt.output());
-  CheckedFile history = folder.create("history.csv");
-  CheckedFile shapes = folder.create("shapes.csv");
-  history.precision(12);
-  shapes.precision(12);
-  history.write(history_header() + "\n");
-  shapes.write("t,x,u,y,P\n");
+  HistorySink history(folder);
+  ShapesSink shapes(folder);
   const double e_static = series.static_elongation();
   ElongationTracker tracker(e_static);
   for (const OutputTime& ot : times) {
     interrupts.throw_if_requested();
     const HistoryRow r = series.row(ot.t);
-    history.write([&](std::ostream& os) { write_history_row(os, r); });
+    history.add(r);
     tracker.add(r.t, r.elongation);
-    if (ot.shape) shapes.write([&](std::ostream& os) { series.write_shape(os, ot.t, stations); });
+    if (ot.shape) shapes.add_rows([&](std::ostream& os) { series.write_shape(os, ot.t, stations); });
   }
   nlohmann::json j = series.summary();
   j["deck"] = deck.path;
