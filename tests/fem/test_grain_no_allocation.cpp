@@ -98,6 +98,7 @@ long worst_step_allocations(const fem::Body& b, fem::MassScheme scheme, bool qua
 }
 
 TEST(GrainNoAllocation, CounterSeesAllocations) {
+  if (!vmbeam::test::counting_available) GTEST_SKIP() << vmbeam::test::counting_unavailable_reason;
   vmbeam::test::allocations = 0;
   vmbeam::test::counting = true;
   Eigen::VectorXd v(1000);
@@ -110,6 +111,7 @@ TEST(GrainNoAllocation, CounterSeesAllocations) {
 // elements: M(t) and dM/dt of every field and scheme, the mass moments and rate, the
 // quasi-static force and the mass flow at the Gauss points. Not one allocation.
 TEST(GrainNoAllocation, GrainCallsInAStepAllocateNothing) {
+  if (!vmbeam::test::counting_available) GTEST_SKIP() << vmbeam::test::counting_unavailable_reason;
   for (const auto& g : grains()) {
     const fem::Body b = body(g, 100);
     for (fem::Field f : {fem::Field::axial, fem::Field::lateral}) {
@@ -144,6 +146,7 @@ TEST(GrainNoAllocation, GrainCallsInAStepAllocateNothing) {
 // axial force, with and without the per-step grain extras, allocate no more than the same steps
 // of the uniform grain (whatever the flow and integrator layers allocate is the same for both).
 TEST(GrainNoAllocation, StepsWithNonUniformGrainsAllocateNoMoreThanUniform) {
+  if (!vmbeam::test::counting_available) GTEST_SKIP() << vmbeam::test::counting_unavailable_reason;
   const fem::Body uniform = body(std::make_shared<fem::UniformGrain>(0.009, 0.003), 100);
   for (fem::MassScheme scheme : {fem::MassScheme::consistent, fem::MassScheme::lumped}) {
     for (bool quasi_static : {false, true}) {
