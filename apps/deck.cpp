@@ -601,16 +601,7 @@ Deck parse_deck(toml::table root, const std::vector<std::string>& overrides,
 }
 
 Deck load_deck(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw InputError("DECK", path, "cannot be read");
-  toml::table root;
-  try {
-    root = toml::parse(in, path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << e.description() << " at line " << e.source().begin.line;
-    throw InputError("DECK", path, "not valid TOML: " + os.str());
-  }
+  toml::table root = read_toml_file(path, "DECK");
   return parse_deck(std::move(root), overrides, path);
 }
 

@@ -2,12 +2,25 @@
 
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <sstream>
 
 #include "apps/input_error.h"
 #include "numerics/number_text.h"
 
 namespace vmbeam::app {
+
+toml::table read_toml_file(const std::string& path, const std::string& key) {
+  std::ifstream in(path);
+  if (!in) throw InputError(key, path, "cannot be read");
+  try {
+    return toml::parse(in, path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << e.description() << " at line " << e.source().begin.line;
+    throw InputError(key, path, "not valid TOML: " + os.str());
+  }
+}
 
 namespace {
 

@@ -50,6 +50,10 @@ class DeckReader {
   std::set<std::string> used_;
 };
 
+/// The TOML file at `path`, parsed; an InputError naming `key` (DECK, STUDY) and the path
+/// when it cannot be read or is not valid TOML (with the parser's reason and line).
+toml::table read_toml_file(const std::string& path, const std::string& key);
+
 /// Every number a deck gives is finite and, unless 0, of a magnitude in
 /// [kSmallestInput, kLargestInput]: in consistent units no physical input comes near these
 /// bounds, while the squares and products the model forms of them (EA, EI/h^3, F^2 L/EA,

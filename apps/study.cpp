@@ -303,16 +303,7 @@ Study parse_study(const toml::table& root, const std::string& folder, const std:
 }
 
 Study load_study(const std::string& path, const std::vector<std::string>& extra_sets) {
-  std::ifstream in(path);
-  if (!in) throw InputError("STUDY", path, "cannot be read");
-  toml::table root;
-  try {
-    root = toml::parse(in, path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << e.description() << " at line " << e.source().begin.line;
-    throw InputError("STUDY", path, "not valid TOML: " + os.str());
-  }
+  toml::table root = read_toml_file(path, "STUDY");
   std::error_code ec;
   const fs::path folder = fs::absolute(fs::path(path), ec).parent_path();
   return parse_study(root, folder.string(), path, extra_sets);

@@ -80,20 +80,21 @@ PortGrain::PortGrain(double outer_radius, double density, PortGrainHistory histo
   }
 }
 
+double PortGrain::interval_at(double t, std::size_t& i) const {
+  double u = t * inv_dt_;
+  i = 0;
+  if (u <= 0.0) return 0.0;  // before the first row: its values
+  if (u >= static_cast<double>(rows_ - 1)) {  // after the last row: its values
+    i = rows_ - 2;
+    return 1.0;
+  }
+  i = std::min(static_cast<std::size_t>(u), rows_ - 2);
+  return u - static_cast<double>(i);
+}
+
 PortGrain::Time PortGrain::time_at(double t) const {
   Time T{};
-  double u = t * inv_dt_;
-  std::size_t i = 0;
-  if (u <= 0.0) {
-    u = 0.0;
-  } else if (u >= static_cast<double>(rows_ - 1)) {
-    i = rows_ - 2;
-    u = 1.0;
-  } else {
-    i = std::min(static_cast<std::size_t>(u), rows_ - 2);
-    u -= static_cast<double>(i);
-  }
-  T.i = i;
+  const double u = interval_at(t, T.i);
   const double u2 = u * u, dt = h_.dt;
   T.h01 = u2 * (3.0 - 2.0 * u);
   T.h00 = 1.0 - T.h01;
@@ -104,18 +105,7 @@ PortGrain::Time PortGrain::time_at(double t) const {
 
 PortGrain::Time PortGrain::rate_time_at(double t) const {
   Time T{};
-  double u = t * inv_dt_;
-  std::size_t i = 0;
-  if (u <= 0.0) {
-    u = 0.0;
-  } else if (u >= static_cast<double>(rows_ - 1)) {
-    i = rows_ - 2;
-    u = 1.0;
-  } else {
-    i = std::min(static_cast<std::size_t>(u), rows_ - 2);
-    u -= static_cast<double>(i);
-  }
-  T.i = i;
+  const double u = interval_at(t, T.i);
   // Cubic Hermite basis on the row interval (values, and d/dt with the interval dt folded in).
   const double u2 = u * u, u3 = u2 * u, dt = h_.dt;
   T.h00 = 2.0 * u3 - 3.0 * u2 + 1.0;

@@ -61,6 +61,8 @@ class PortGrain final : public Grain {
     double h00, h10, h01, h11;   // values
     double d00, d10, d01, d11;   // time derivatives (filled by rate_time_at only)
   };
+  // The row interval i holding t and the position u in [0, 1] within it (clamped at the ends).
+  double interval_at(double t, std::size_t& i) const;
   // The basis for values only (the hot path of M(t)), and with the time derivatives.
   Time time_at(double t) const;
   Time rate_time_at(double t) const;
