@@ -332,6 +332,20 @@ double graded(const std::string& key, double v) {
   return v;
 }
 
+// model.flight and the planar model's initial rates (docs/planar.md); the rates belong to
+// the planar model only, so a straight-path deck that gives one is refused.
+void read_planar_flight(DeckReader& r, Deck& d) {
+  d.model.flight = choice(r, "model.flight", dyn::FlightModel::straight);
+  for (const char* key : {"flight.theta_rate0", "flight.lateral_velocity0"}) {
+    const std::optional<double> v = r.number(key);
+    if (!v) continue;
+    if (!std::isfinite(*v)) throw InputError(key, format_value(*v), "must be finite");
+    if (d.model.flight != dyn::FlightModel::planar && *v != 0.0)
+      throw InputError(key, format_value(*v), "needs model.flight = \"planar\" (the straight path has no attitude motion)");
+    (std::string_view(key) == "flight.theta_rate0" ? d.flight.theta_rate0 : d.flight.lateral_velocity0) = *v;
+  }
+}
+
 SegmentSpec read_section(DeckReader& r, const std::string& p) {
   SegmentSpec s;
   s.length = positive(p + ".length", r.require_number(p + ".length"));
@@ -528,6 +542,7 @@ Deck parse_deck(toml::table root, const std::vector<std::string>& overrides,
   d.model.pressure_tension = choice(r, "model.pressure_tension", PressureTension::wall);
   d.flow.model.distributed.pressure_effective_tension = d.model.pressure_tension == PressureTension::effective;
   d.model.mass_rate_term = r.boolean("model.mass_rate_term").value_or(false);
+  read_planar_flight(r, d);
 
   d.modes.count = count_at_least(r, "modes.count", 6, 1);
   d.modes.time = non_negative("modes.time", r.number("modes.time").value_or(0.0));

@@ -12,6 +12,7 @@
 
 #include "apps/deck_flow.h"
 #include "apps/options.h"
+#include "dynamics/rocket_transient.h"
 #include "fem/end_burner_grain.h"
 #include "fem/grain.h"
 #include "fem/port_grain.h"
@@ -49,6 +50,12 @@ template <>
 struct OptionNames<fem::BurnFace> {
   static constexpr std::array<std::pair<fem::BurnFace, std::string_view>, 2> table{
       {{fem::BurnFace::aft, "aft"}, {fem::BurnFace::forward, "forward"}}};
+};
+
+template <>
+struct OptionNames<dyn::FlightModel> {
+  static constexpr std::array<std::pair<dyn::FlightModel, std::string_view>, 2> table{
+      {{dyn::FlightModel::straight, "straight"}, {dyn::FlightModel::planar, "planar"}}};
 };
 
 /// Propellant of one segment. Every kind gives the initial mass per length (its mean and its
@@ -119,12 +126,15 @@ struct MeshSpec {
 struct FlightSpec {
   double gravity = 0.0;      ///< g in the deck's units (0: no gravity)
   double theta0_deg = 90.0;  ///< flight-path angle, 90 = vertical
+  double theta_rate0 = 0.0;        ///< planar: initial attitude rate theta'(0), rad per unit time
+  double lateral_velocity0 = 0.0;  ///< planar: initial velocity across the initial path
 };
 
 struct ModelSpec {
   AxialForceModel axial_force = AxialForceModel::dynamic;
   PressureTension pressure_tension = PressureTension::wall;
   bool mass_rate_term = false;
+  dyn::FlightModel flight = dyn::FlightModel::straight;  ///< model.flight (docs/planar.md)
 };
 
 struct ModesSpec {

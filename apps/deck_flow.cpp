@@ -159,15 +159,24 @@ fluid::GasProperties read_gas(DeckReader& r) {
   return gas;
 }
 
-fluid::Gimbal read_gimbal(DeckReader& r) {
-  fluid::Gimbal g;
-  g.angle = r.number("flow.gimbal_angle").value_or(0.0);
+// flow.gimbal_angle as a number (a constant angle) or a table {times, values} (a schedule).
+void read_gimbal(DeckReader& r, fluid::FlowModel& m) {
+  fluid::Gimbal& g = m.gimbal;
+  const std::string key = "flow.gimbal_angle";
+  if (r.has(key) && !r.is_number(key)) {
+    if (!r.has(key + ".times") && !r.has(key + ".values"))
+      throw InputError(key, r.value_text(key), "must be an angle in radians or a table with times and values");
+    m.gimbal_times = r.numbers(key + ".times").value_or(std::vector<double>{});
+    m.gimbal_values = r.numbers(key + ".values").value_or(std::vector<double>{});
+    if (m.gimbal_times.empty()) throw InputError(key + ".times", "", "needed with " + key + ".values");
+  } else {
+    g.angle = r.number(key).value_or(0.0);
+  }
   const std::string model = r.string("flow.gimbal_model").value_or("jet-momentum");
   if (model == "jet-momentum") g.model = fluid::GimbalModel::jet_momentum;
   else if (model == "thrust-vector") g.model = fluid::GimbalModel::thrust_vector;
   else throw InputError("flow.gimbal_model", quoted(model), "must be one of jet-momentum | thrust-vector");
   with_deck_keys({}, "flow", [&] { fluid::validate(g); });
-  return g;
 }
 
 // flow.mass_flow.*: the whole motor's mdot(t) (Fig. 4.1), or nullopt when the deck gives none.
@@ -277,7 +286,7 @@ FlowDeck read_flow(DeckReader& r, const FlowContext& ctx) {
 
   m.gas = read_gas(r);
   m.thrust_model = read_thrust_model(r, m.gas, f.nozzle_coefficient_sonic);
-  m.gimbal = read_gimbal(r);
+  read_gimbal(r, m);
 
   m.friction.factor = non_negative("flow.friction_factor", r.number("flow.friction_factor").value_or(m.friction.factor));
   m.friction.hydraulic_diameter =
@@ -318,6 +327,8 @@ FlowDeck read_flow(DeckReader& r, const FlowContext& ctx) {
                   {"R", "gas.R"},
                   {"chamber_temperature", "gas.chamber_temperature"},
                   {"gimbal_angle", "flow.gimbal_angle"},
+                  {"gimbal_angle.times", "flow.gimbal_angle.times"},
+                  {"gimbal_angle.values", "flow.gimbal_angle.values"},
                   {"friction_factor", "flow.friction_factor"},
                   {"hydraulic_diameter", "flow.hydraulic_diameter"},
                   {"mach_limit", "flow.mach_limit"},

@@ -15,6 +15,37 @@ HistorySink::HistorySink(const OutputFolder& folder, std::string name)
   file_.write(history_header() + "\n");
 }
 
+HistorySink::HistorySink(const OutputFolder& folder, std::string name, bool planar)
+    : name_(std::move(name)), file_(folder.create(name_)), planar_(planar) {
+  file_.precision(12);
+  row_.precision(12);
+  file_.write(history_header() + (planar_ ? planar_history_header() : std::string()) + "\n");
+}
+
+void HistorySink::observe(const dyn::TransientView& v) {
+  if (!planar_ || !v.planar) {
+    add(sample_history(v));
+    return;
+  }
+  row_.str(std::string());
+  write_history_row(row_, sample_history(v));
+  std::string line = row_.str();
+  if (!line.empty() && line.back() == '\n') line.pop_back();
+  file_.write([&](std::ostream& os) {
+    os << line;
+    write_planar_columns(os, v);
+    os << '\n';
+  });
+}
+
+std::string planar_history_header() { return ",Y,Ydot,theta,theta_dot,flight_path_angle"; }
+
+void write_planar_columns(std::ostream& os, const dyn::TransientView& v) {
+  const dyn::PlanarState& s = *v.planar;
+  os << ',' << s.Y << ',' << s.Ydot << ',' << v.theta0 + s.phi << ',' << s.phidot << ','
+     << dyn::flight_path_angle(s, v.theta0);
+}
+
 void HistorySink::add(const HistoryRow& row) {
   file_.write([&](std::ostream& os) { write_history_row(os, row); });
 }
@@ -88,7 +119,7 @@ std::string VtkSink::files() const { return fmt::format("fields.pvd ({} .vtu fil
 std::vector<std::unique_ptr<OutputSink>> transient_sinks(const Deck& deck, const OutputFolder& folder,
                                                          const fem::Body& body) {
   std::vector<std::unique_ptr<OutputSink>> sinks;
-  sinks.push_back(std::make_unique<HistorySink>(folder));
+  sinks.push_back(std::make_unique<HistorySink>(folder, "history.csv", deck.model.flight == dyn::FlightModel::planar));
   sinks.push_back(std::make_unique<ShapesSink>(folder));
   if (deck.output.vtk) {
     sinks.push_back(std::make_unique<VtkSink>(folder, body, flow_model(deck).gas, deck.output.vtk_every));

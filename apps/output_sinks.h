@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,10 @@ class OutputSink {
 class HistorySink final : public OutputSink {
  public:
   explicit HistorySink(const OutputFolder& folder, std::string name = "history.csv");
-  void observe(const dyn::TransientView& v) override { add(sample_history(v)); }
+  /// With `planar`, the planar model's columns Y, Ydot, theta, theta_dot, flight_path_angle
+  /// follow today's (planar_history_header); the straight model's rows stay as they are.
+  HistorySink(const OutputFolder& folder, std::string name, bool planar);
+  void observe(const dyn::TransientView& v) override;
   void add(const HistoryRow& row);
   void close() override { file_.close(); }
   std::string files() const override { return name_; }
@@ -41,7 +45,14 @@ class HistorySink final : public OutputSink {
  private:
   std::string name_;
   CheckedFile file_;
+  bool planar_ = false;
+  std::ostringstream row_;  // the base row of a planar output, before its own columns
 };
+
+/// The planar model's columns after history_header()'s (README "Planar flight").
+std::string planar_history_header();
+/// Writes ",Y,Ydot,theta,theta_dot,flight_path_angle" of the view's planar state (radians).
+void write_planar_columns(std::ostream& os, const dyn::TransientView& v);
 
 /// shapes.csv: the nodal fields at the shape times, from the transient's view or from rows
 /// the series writes.

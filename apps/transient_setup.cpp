@@ -23,6 +23,10 @@ dyn::TransientOptions transient_options(const Deck& d) {
   o.shape_times = d.output.shape_times;
   o.gravity = d.flight.gravity;
   o.theta0 = d.flight.theta0_deg * std::numbers::pi / 180.0;
+  o.flight = d.model.flight;
+  o.theta0_deg = d.flight.theta0_deg;
+  o.theta_rate0 = d.flight.theta_rate0;
+  o.lateral_velocity0 = d.flight.lateral_velocity0;
   o.lateral = lateral_force_model(d);
   o.mass_rate_term = d.model.mass_rate_term;
   return o;
@@ -128,6 +132,7 @@ nlohmann::json TransientSetup::summary(const dyn::TransientStats& s) const {
   j["axial_force_model"] = deck_.model.axial_force;
   j["pressure_tension"] = deck_.model.pressure_tension;
   j["static_elongation"] = static_elongation();
+  j["flight"] = std::string(option_name(deck_.model.flight));
   auto solver = [](const dyn::SolverStats& st) {
     return nlohmann::json{{"backend", std::string(dyn::backend_name(st.backend))},
                           {"solves", st.solves}, {"factorizations", st.factorizations},

@@ -14,6 +14,8 @@
 #include "apps/summary_json.h"
 #include "apps/verbs.h"
 #include "dynamics/frozen_modes.h"
+#include "dynamics/planar_flight.h"
+#include "dynamics/rocket_loads.h"
 #include "fluid/chamber_flow.h"
 
 namespace vmbeam::app {
@@ -24,6 +26,64 @@ const SegmentSpec* port_segment_of(const Deck& deck) {
   for (const SegmentSpec& s : deck.segments)
     if (s.grain.port) return &s;
   return nullptr;
+}
+
+// The flight model and, for the planar one, its rigid equations at t = 0 (docs/planar.md):
+// the moment of inertia about the centre of mass, the jet damping D of P.7 and its rate D / I,
+// the gimbal's angular acceleration arm F_s / I.
+nlohmann::json flight_report(const Deck& deck, const fem::Body& body) {
+  nlohmann::json j;
+  j["model"] = std::string(option_name(deck.model.flight));
+  j["theta0_deg"] = deck.flight.theta0_deg;
+  j["gravity"] = deck.flight.gravity;
+  const fluid::FlowModel& m = deck.flow.model;
+  if (m.gimbal_times.empty()) {
+    j["gimbal_angle"] = m.gimbal.angle;
+  } else {
+    j["gimbal_angle"] = {{"times", m.gimbal_times}, {"values", m.gimbal_values}};
+  }
+  if (deck.model.flight != dyn::FlightModel::planar) return j;
+  j["theta_rate0"] = deck.flight.theta_rate0;
+  j["lateral_velocity0"] = deck.flight.lateral_velocity0;
+  const dyn::RocketLoads loads(body, flow_model(deck));
+  dyn::PlanarFlight flight(body, deck.flight.gravity, deck.flight.theta0_deg);
+  const dyn::PlanarDrive d = flight.drive(0.0, loads.at(0.0));
+  j["inertia_cm"] = d.inertia;
+  j["jet_damping"] = d.jet_damping;
+  j["jet_damping_rate"] = d.jet_damping / d.inertia;
+  j["gimbal_arm"] = d.arm;
+  // The largest angular acceleration the gimbal schedule asks for, at the thrust of t = 0.
+  double gmax = 0.0;
+  for (double g : m.gimbal_times.empty() ? std::vector<double>{m.gimbal.angle} : m.gimbal_values)
+    gmax = std::abs(g) > std::abs(gmax) ? g : gmax;
+  fluid::FlowModel at_max = flow_model(deck);
+  at_max.gimbal_times.clear();
+  at_max.gimbal_values.clear();
+  at_max.gimbal.angle = gmax;
+  const dyn::RocketLoads loads_max(body, at_max);
+  j["gimbal_angular_acceleration"] = d.arm * loads_max.at(0.0).ends.lateral / d.inertia;
+  return j;
+}
+
+std::string flight_report_text(const nlohmann::json& f) {
+  std::string s = fmt::format("  flight model           {} (theta0 {:g} deg", f["model"].get<std::string>(),
+                              f["theta0_deg"].get<double>());
+  if (f.contains("theta_rate0")) {
+    s += fmt::format(", theta' {:g}, Ydot {:g}", f["theta_rate0"].get<double>(), f["lateral_velocity0"].get<double>());
+  }
+  s += ")\n";
+  if (f["gimbal_angle"].is_object()) {
+    const auto& t = f["gimbal_angle"]["times"];
+    s += fmt::format("  gimbal schedule        {} points over [0, {:g}]\n", t.size(), t.back().get<double>());
+  }
+  if (f.contains("jet_damping")) {
+    s += fmt::format("  moment of inertia      {:.6g}  (about the centre of mass)\n", f["inertia_cm"].get<double>());
+    s += fmt::format("  jet damping D, D/I     {:.6g}, {:.6g} per unit time\n", f["jet_damping"].get<double>(),
+                     f["jet_damping_rate"].get<double>());
+    s += fmt::format("  gimbal angular accel.  {:.6g}  (largest angle, arm {:g})\n",
+                     f["gimbal_angular_acceleration"].get<double>(), f["gimbal_arm"].get<double>());
+  }
+  return s;
 }
 
 // The bore's state at time t from the port grain's radii then (docs/grains.md Sec. 4).
@@ -150,6 +210,7 @@ nlohmann::json check_report(const Deck& deck) {
   } else {
     j["flow"] = flow_report(deck.flow, deck.flow_context, t0, grain_mass_flow(deck, t0), ends.thrust() / mm.mass);
   }
+  j["flight"] = flight_report(deck, body);
   j["mach_max"] = j["flow"]["mach_max"];  // the chamber Mach number, also at the top level
   const auto modes = deck_frozen_modes(deck, body, t0, 3);
   j["modes"] = modes_json(modes);
@@ -177,6 +238,7 @@ int verb_check(const Deck& deck, const VerbOptions& opt) {
   fmt::print("  explicit step limit    {:.6g}  (axial {:.6g}, lateral {:.6g})\n", j["explicit_dt_limit"].get<double>(),
              j["explicit_dt_limit_axial"].get<double>(), j["explicit_dt_limit_lateral"].get<double>());
   fmt::print("{}", flow_report_text(j["flow"]));
+  fmt::print("{}", flight_report_text(j["flight"]));
   if (j.contains("port")) fmt::print("{}", port_report_text(j["port"]));
   auto list = [](const nlohmann::json& a) {
     std::string s;

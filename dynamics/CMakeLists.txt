@@ -7,6 +7,7 @@ add_subdirectory(series)
 
 add_library(vmbeam_dynamics
   rigid_flight.cpp
+  planar_flight.cpp
   frozen_modes.cpp
   rocket_loads.cpp
   field_system.cpp

@@ -13,6 +13,8 @@ AxialSystem::AxialSystem(const fem::Body& body, fem::MassScheme scheme, int quad
       aft_(0),
       fwd_(body.mesh().node_count() - 1) {
   K_ = sm_.stiffness();
+  x_nodes_ = Eigen::Map<const Eigen::VectorXd>(body.mesh().x.data(), body.mesh().node_count());
+  f_spin_ = Eigen::VectorXd::Zero(size());
 }
 
 void AxialSystem::update(double t) {
@@ -22,7 +24,16 @@ void AxialSystem::update(double t) {
   // forces (DESIGN sign note: the body is in tension at both ends).
   f_ext_[fwd_] = load_.ends.forward;
   f_ext_[aft_] = -load_.ends.nozzle;
-  set_relieved_force(f_ext_);
+  if (rate2_ != 0.0) {
+    // M x is the consistent load of the line density m x (exact for the linear bar), point
+    // masses included; the relief takes its mean out, leaving m theta'^2 (x - x_cm).
+    f_spin_.noalias() = M_ * x_nodes_;
+    f_spin_ *= rate2_;
+    f_spin_ += f_ext_;
+    set_relieved_force(f_spin_);
+  } else {
+    set_relieved_force(f_ext_);
+  }
   total_mass_ = rigid_gram()(0, 0);
 }
 

@@ -25,12 +25,17 @@ class AxialSystem final : public FieldSystem {
   std::pair<double, double> peak_end_force(double t_end) const;
   /// The axial force P = EA u_x of each element for the displacement u (5.11).
   void element_forces(const Eigen::VectorXd& u, std::vector<double>& P) const;
+  /// The rotation rate of the body axes used by the next update (planar flight): the
+  /// centrifugal load m(x, t) theta'^2 (x - x_cm) joins the end forces (docs/planar.md P.11).
+  void set_rotation_rate(double theta_dot) { rate2_ = theta_dot * theta_dot; }
 
  private:
   const RocketLoads& loads_;
   LoadState load_;
   double total_mass_ = 0.0;
   Eigen::VectorXd f_ext_;
+  double rate2_ = 0.0;                // theta'^2 of set_rotation_rate
+  Eigen::VectorXd x_nodes_, f_spin_;  // node positions; the end forces plus the centrifugal load
   int aft_ = 0, fwd_ = 0;
 };
 

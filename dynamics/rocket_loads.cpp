@@ -11,7 +11,7 @@ LoadState RocketLoads::at(double t) const {
   LoadState s;
   // The nozzle mass flow enters only the jet-momentum gimbal force; skip the quadrature
   // over the grain when there is no gimbal angle.
-  if (flow_.gimbal.angle != 0.0) nozzle_.mass_flow(t, std::span<double>(&s.nozzle_mass_flow, 1));
+  if (flow_.gimbal_active()) nozzle_.mass_flow(t, std::span<double>(&s.nozzle_mass_flow, 1));
   s.ends = flow_.end_forces(t, s.nozzle_mass_flow);
   s.flow_area = flow_.flow_area(t);
   return s;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "numerics/number_text.h"
@@ -40,6 +41,16 @@ TransientStats run_transient(AxialSystem& axial, LateralSystem& lateral, const E
 
   auto ia = make_integrator(opt.method, axial, opt.parameters);
   auto il = make_integrator(opt.method, lateral, opt.parameters);
+  const bool planar_flight = opt.flight == FlightModel::planar;
+  // The planar model's rigid equations (docs/planar.md); the straight model never builds them.
+  std::optional<PlanarFlight> flight;
+  PlanarState planar;
+  if (planar_flight) {
+    flight.emplace(axial.matrices().body(), opt.gravity, opt.theta0_deg);
+    planar.phidot = opt.theta_rate0;
+    planar.Ydot = opt.lateral_velocity0;
+    axial.set_rotation_rate(planar.phidot);
+  }
   const Eigen::VectorXd ua0 = Eigen::VectorXd::Zero(axial.size());
   ia->initialize(0.0, ua0, ua0);
   lateral.couple(axial, ia->u());
@@ -50,6 +61,16 @@ TransientStats run_transient(AxialSystem& axial, LateralSystem& lateral, const E
     return rigid_acceleration(a.loads().thrust(), a.total_mass(), opt.gravity, opt.theta0);
   };
   rigid.Xddot = rigid_accel(axial);
+  // The planar state's X is the straight model's X when phi stays 0 (docs/planar.md P.4).
+  auto planar_to_rigid = [&] {
+    rigid.X = planar.X;
+    rigid.Xdot = planar.Xdot;
+    rigid.Xddot = planar.Xddot;
+  };
+  if (planar_flight) {
+    flight->accelerate(planar, flight->drive(0.0, axial.loads()));
+    planar_to_rigid();
+  }
 
   // Work vectors sized once: nothing below allocates inside a step.
   Eigen::VectorXd u_el(axial.size()), v_el(axial.size()), y_el(lateral.size()), w_el(lateral.size());
@@ -98,6 +119,8 @@ TransientStats run_transient(AxialSystem& axial, LateralSystem& lateral, const E
     view.u_case = &ia->u();
     view.y_case = &il->u();
     view.rigid_case = &rigid;
+    view.planar = planar_flight ? &planar : nullptr;
+    view.theta0 = planar_flight ? flight->theta0() : opt.theta0;
     view.energy = quadratic(axial.stiffness(), u_el, sa) + quadratic(axial.mass(), v_el, sa) +
                   quadratic(lateral.stiffness(), y_el, sl) + quadratic(lateral.mass(), w_el, sl);
     if (!std::isfinite(view.energy) || view.energy > opt.divergence_factor * energy_scale) {
@@ -120,9 +143,17 @@ TransientStats run_transient(AxialSystem& axial, LateralSystem& lateral, const E
     }
     dt = clock.clip(t, dt);
     double ta = t, tl = t;
+    // Staggered (docs/planar.md P.12): the axial field's centrifugal load at t + dt uses the
+    // rate predicted with the acceleration at t, an O(dt^2) error in a load of order phidot^2.
+    if (planar_flight) axial.set_rotation_rate(planar.phidot + dt * planar.phiddot);
     ia->step(ta, dt);
     il->step(tl, dt);
-    rigid = advance_rigid(rigid, rigid_accel(axial), dt);
+    if (planar_flight) {
+      flight->step(planar, flight->drive(ta, axial.loads()), dt);
+      planar_to_rigid();
+    } else {
+      rigid = advance_rigid(rigid, rigid_accel(axial), dt);
+    }
     t = ta;
     ++n;
     stats.dt_min = std::min(stats.dt_min, dt);

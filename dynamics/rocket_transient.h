@@ -13,6 +13,7 @@
 #include "dynamics/integrators/make_integrator.h"
 #include "dynamics/lateral_system.h"
 #include "dynamics/output_clock.h"
+#include "dynamics/planar_flight.h"
 #include "dynamics/rigid_flight.h"
 
 namespace vmbeam::dyn {
@@ -30,6 +31,12 @@ struct StepSchedule {
   bool given() const { return dt > 0.0 || !values.empty(); }
 };
 
+/// The rigid flight the elastic fields ride on (docs/planar.md).
+enum class FlightModel {
+  straight,  ///< X along a straight path at the constant angle theta0 (paper 5.8)
+  planar,    ///< X, Y and the attitude theta as unknowns (paper 3.34-3.36, docs/planar.md)
+};
+
 struct TransientOptions {
   Method method = Method::newmark;
   IntegratorParameters parameters;
@@ -39,6 +46,10 @@ struct TransientOptions {
   std::vector<double> shape_times;
   double gravity = 0.0;
   double theta0 = 1.5707963267948966;  ///< flight-path angle (vertical)
+  FlightModel flight = FlightModel::straight;
+  double theta0_deg = 90.0;      ///< planar: the initial flight-path angle in degrees
+  double theta_rate0 = 0.0;      ///< planar: initial attitude rate theta'(0)
+  double lateral_velocity0 = 0.0;  ///< planar: initial Ydot across the initial path
   LateralForceModel lateral;
   bool mass_rate_term = false;
   /// A run stops when the energy exceeds this multiple of the largest of the initial
@@ -80,6 +91,10 @@ struct TransientView {
   /// The rigid motion of that frame, M X'' = T - M g sin theta (5.8): X + u(x) and
   /// rigid_case->X + u_case(x) are the same absolute displacement of the case point x.
   const RigidState* rigid_case = nullptr;
+  /// The planar model's rigid state (null in the straight model): X, Y in the path axes of
+  /// the initial flight path, phi = theta - theta0 (docs/planar.md).
+  const PlanarState* planar = nullptr;
+  double theta0 = 0.0;  ///< the initial flight-path angle (rad), for theta = theta0 + phi
 };
 
 /// A diverging solution (NaN or an energy blow-up): the run stops with this message.

@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "fluid/chamber_flow.h"
 #include "fluid/distributed_forces.h"
@@ -27,12 +28,22 @@ struct FlowModel {
   ThrustModel thrust_model = NozzleCoefficient{};   ///< paper: k_N = 0.236
   GasProperties gas;                                ///< defaults reproduce Sec. IV
   Gimbal gimbal;                                    ///< paper: none
+  /// A gimbal schedule gamma(t): piecewise linear through (times, values), times strictly
+  /// increasing from 0, the last value held after the last time; empty means the constant
+  /// gimbal.angle (whose model gimbal.model applies to both).
+  std::vector<double> gimbal_times, gimbal_values;
   Friction friction;                                ///< for the (4.14) estimate
   DiagnosticLimits limits;                          ///< paper: Mach 0.4
   DistributedFlowOptions distributed;               ///< paper: Coriolis term only
 
   /// Throws numerics::ParameterError naming the first invalid parameter.
   void validate() const;
+  /// The gimbal angle at t: the schedule's value, or the constant gimbal.angle.
+  double gimbal_angle(double t) const;
+  /// The gimbal with its angle at t (the model of gimbal.model).
+  Gimbal gimbal_at(double t) const { return {gimbal_angle(t), gimbal.model}; }
+  /// True when the gimbal angle is not zero at some time.
+  bool gimbal_active() const;
   /// Chamber pressure p(t).
   double p(double t) const;
   /// Flow area A_F(t) (validated against the throat area at each call).

@@ -22,3 +22,8 @@ vmbeam_add_test(dynamics_fe_galerkin_tests LABEL verification
 vmbeam_add_test(dynamics_solver_backend_tests LABEL verification
   SOURCES test_solver_backends.cpp
   LIBS vmbeam_dynamics)
+
+# The planar flight model: rigid X, Y, theta with the elastic fields (docs/planar.md).
+vmbeam_add_test(dynamics_planar_flight_tests LABEL verification
+  SOURCES test_planar_flight.cpp
+  LIBS vmbeam_dynamics)
