@@ -1,5 +1,5 @@
 # The program as a user runs it, on decks from meshes/ and on generated bad decks.
-foreach(t test_cli_modes test_cli_bad_input test_cli_run test_cli_limits test_cli_grains test_cli_vtk test_cli_series_grains test_cli_port_grain)
+foreach(t test_cli_modes test_cli_bad_input test_cli_run test_cli_limits test_cli_grains test_cli_vtk test_cli_series_grains test_cli_port_grain test_cli_planar)
   vmbeam_add_test(${t} LABEL cli SOURCES ${t}.cpp LIBS nlohmann_json::nlohmann_json)
   target_compile_definitions(${t} PRIVATE VMBEAM_EXE="$<TARGET_FILE:vmbeam>")
   add_dependencies(${t} vmbeam)
