@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <span>
 
 #include "numerics/gauss_legendre.h"
 
@@ -11,21 +10,39 @@ namespace vmbeam::dyn {
 
 namespace {
 
-// Gauss points of every element, three each: the bore's mass flow is the integral of the
-// burn rate, linear for a uniform burn, so the rule integrates (x - x_cm) Mdot exactly there.
-constexpr int kPoints = 3;
+// The burn rate's moments R_k = int x^k dm/dt dx (k = 0, 1, 2) over the line (each smooth
+// piece of an element by the rule, as fem::Body::mass_moments) and the grains' concentrated
+// rates (a burning front or face).
+struct RateMoments {
+  double R0 = 0.0, R1 = 0.0, R2 = 0.0;
+};
 
-std::vector<double> element_points(const fem::Mesh& mesh, std::vector<double>& w) {
-  const numerics::GaussRule& rule = numerics::gauss_legendre(kPoints);
-  std::vector<double> x;
+RateMoments rate_moments(const fem::Body& body, double t) {
+  const numerics::GaussRule& rule = numerics::gauss_legendre(8);
+  const fem::Mesh& mesh = body.mesh();
+  RateMoments r;
   for (int e = 0; e < mesh.element_count(); ++e) {
-    const double a = mesh.x[mesh.elements[e].n0], b = mesh.x[mesh.elements[e].n1];
-    for (int q = 0; q < rule.size(); ++q) {
-      x.push_back(a + 0.5 * (b - a) * (rule.points[q] + 1.0));
-      w.push_back(0.5 * (b - a) * rule.weights[q]);
+    fem::for_each_smooth_piece(body.element_grain(e), mesh.x[mesh.elements[e].n0], mesh.x[mesh.elements[e].n1], t,
+                               [&](double a, double b) {
+                                 for (int q = 0; q < rule.size(); ++q) {
+                                   const double x = a + 0.5 * (b - a) * (rule.points[q] + 1.0);
+                                   const double d = body.line_mass_rate(e, x, t) * rule.weights[q] * 0.5 * (b - a);
+                                   r.R0 += d;
+                                   r.R1 += d * x;
+                                   r.R2 += d * x * x;
+                                 }
+                               });
+  }
+  for (int s = 0; s < body.segment_count(); ++s) {
+    const fem::Grain& g = body.segment_grain(s);
+    for (int k = 0; k < g.point_rate_count(); ++k) {
+      const fem::PointRate p = g.point_rate(k, t);
+      r.R0 += p.rate;
+      r.R1 += p.rate * p.x;
+      r.R2 += p.rate * p.x * p.x;
     }
   }
-  return x;
+  return r;
 }
 
 }  // namespace
@@ -55,15 +72,14 @@ void planar_accelerations(PlanarState& s, const PlanarDrive& d, double g_X, doub
 }
 
 PlanarFlight::PlanarFlight(const fem::Body& body, double gravity, double theta0_deg)
-    : body_(body), theta0_(theta0_deg * std::numbers::pi / 180.0), flow_(body, element_points(body.mesh(), w_)) {
+    : body_(body), theta0_(theta0_deg * std::numbers::pi / 180.0) {
   double s = 0.0, c = 0.0;
   sin_cos_degrees(theta0_deg, s, c);
   g_X_ = -gravity * s;
   g_Y_ = -gravity * c;
-  Mdot_.assign(w_.size(), 0.0);
 }
 
-PlanarDrive PlanarFlight::drive(double t, const LoadState& loads) {
+PlanarDrive PlanarFlight::drive(double t, const LoadState& loads) const {
   const fem::Body::MassMoments mm = body_.mass_moments(t);
   PlanarDrive d;
   d.thrust = loads.thrust();
@@ -74,12 +90,13 @@ PlanarDrive PlanarFlight::drive(double t, const LoadState& loads) {
   d.inertia = mm.second - mm.first * x_cm;
   d.arm = body_.mesh().x.front() - x_cm;
   // P.7: the Coriolis force -2 phidot m_F v (3.4) of the gas, m_F v = -Mdot (the gas runs
-  // aft), has the moment 2 phidot int (x - x_cm) Mdot dx about the centre of mass.
-  flow_.mass_flow(t, std::span<double>(Mdot_));
-  const auto& x = flow_.points();
-  double first = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) first += w_[i] * (x[i] - x_cm) * Mdot_[i];
-  d.jet_damping = -2.0 * first;
+  // aft), has the moment 2 phidot int (x - x_cm) Mdot dx about the centre of mass. By parts,
+  // with dMdot/dx = dm/dt, Mdot(+L/2) = 0 and Mdot(x_N) = -int dm/dt (4.1), P.7a:
+  // D = int (-dm/dt) [(x_N - x_cm)^2 - (x - x_cm)^2] dx, from the rate's moments alone.
+  const RateMoments r = rate_moments(body_, t);
+  const double arm2 = d.arm * d.arm;
+  const double spread = r.R2 - 2.0 * x_cm * r.R1 + x_cm * x_cm * r.R0;  // int dm/dt (x - x_cm)^2
+  d.jet_damping = -(arm2 * r.R0 - spread);
   return d;
 }
 

@@ -1,11 +1,9 @@
 // Planar rigid flight: X, Y along and across the initial flight path and the attitude theta (docs/planar.md).
 #pragma once
 
-#include <vector>
 
 #include "dynamics/rocket_loads.h"
 #include "fem/body.h"
-#include "fem/quasi_static_force.h"
 
 namespace vmbeam::dyn {
 
@@ -38,14 +36,15 @@ void sin_cos_degrees(double degrees, double& s, double& c);
 void planar_accelerations(PlanarState& s, const PlanarDrive& d, double g_X, double g_Y);
 
 /// The planar rigid equations of a body: the mass moments and the jet damping integral
-/// over the bore, evaluated on points fixed at construction (nothing allocates per call).
+/// over the bore (nothing allocates per call).
 class PlanarFlight {
  public:
   /// theta0_deg: the initial flight-path angle (and attitude) in degrees; g >= 0.
   PlanarFlight(const fem::Body& body, double gravity, double theta0_deg);
   /// The drive at time t for the loads at t (mass, inertia about the centre of mass, arm,
-  /// D(t) = -2 int (x - x_cm) Mdot(x, t) dx, eq. P.7).
-  PlanarDrive drive(double t, const LoadState& loads);
+  /// D(t) = -2 int (x - x_cm) Mdot(x, t) dx, eq. P.7, evaluated as P.7a from the moments of
+  /// the burn rate).
+  PlanarDrive drive(double t, const LoadState& loads) const;
   /// Sets the accelerations of s for drive d.
   void accelerate(PlanarState& s, const PlanarDrive& d) const { planar_accelerations(s, d, g_X_, g_Y_); }
   /// Advances s (its accelerations those at t) over dt, d_new the drive at t + dt: the
@@ -64,9 +63,6 @@ class PlanarFlight {
  private:
   const fem::Body& body_;
   double theta0_ = 0.0, g_X_ = 0.0, g_Y_ = 0.0;
-  std::vector<double> w_;            // the weights of flow_'s points (filled before flow_ is built)
-  fem::QuasiStaticAxialForce flow_;  // Mdot at the Gauss points of the elements
-  std::vector<double> Mdot_;         // the mass flow there at t
 };
 
 /// The flight-path angle of the velocity (Xdot, Ydot) in the path axes, theta0 + atan2(Ydot,

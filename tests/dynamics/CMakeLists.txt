@@ -27,3 +27,8 @@ vmbeam_add_test(dynamics_solver_backend_tests LABEL verification
 vmbeam_add_test(dynamics_planar_flight_tests LABEL verification
   SOURCES test_planar_flight.cpp
   LIBS vmbeam_dynamics)
+
+vmbeam_add_test(dynamics_planar_allocation_tests LABEL unit
+  SOURCES test_planar_no_allocation.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_malloc.cpp
+  LIBS vmbeam_dynamics)
+set_target_properties(dynamics_planar_allocation_tests PROPERTIES ENABLE_EXPORTS ON)

@@ -11,7 +11,11 @@
 #include <vector>
 
 #include "dynamics/rocket_transient.h"
+#include "fem/end_burner_grain.h"
+#include "fem/quasi_static_force.h"
+#include "fem/tapered_grain.h"
 #include "fluid/pressure_history.h"
+#include "numerics/gauss_legendre.h"
 #include "numerics/parameter_error.h"
 
 using namespace vmbeam;
@@ -335,4 +339,54 @@ TEST(PlanarFlight, GimbalScheduleIsPiecewiseLinearAndValidated) {
   g = f;
   g.gimbal_values = {0.0, std::nan(""), 0.0};
   EXPECT_TRUE(refused(g, "gimbal_angle.values"));
+}
+
+// The jet damping D of P.7, -2 int (x - x_cm) Mdot dx with the bore's mass flow Mdot(x) of
+// continuity (4.1, fem::QuasiStaticAxialForce::mass_flow, 64 Gauss points on each smooth piece
+// of an element), against
+// the code's form P.7a from the burn rate's moments, on bodies whose centre of mass is off the
+// middle and moves: a tapered grain with a case and a payload, and an end-burner (a concentrated
+// rate at its front) beside a uniform segment. Agreement to 1e-10 of D.
+TEST(PlanarFlight, JetDampingFromTheRateMomentsEqualsTheBoreIntegral) {
+  std::vector<fem::Body> bodies;
+  bodies.emplace_back(fem::make_mesh({{100.0, 25, 1.0}}), std::vector<fem::Section>{{30e6, 7.53, 10.48, 0.002}},
+                      std::vector<std::shared_ptr<const fem::Grain>>{
+                          std::make_shared<fem::TaperedGrain>(-50.0, 50.0, 0.014, 0.006, 2.5, 3.0)},
+                      std::vector<fem::PointMass>{{0.2, 5.0, 45.0}});
+  bodies.emplace_back(fem::make_mesh({{60.0, 15, 1.0}, {40.0, 10, 1.0}}),
+                      std::vector<fem::Section>{{30e6, 7.53, 10.48, 0.002}, {30e6, 7.53, 10.48, 0.002}},
+                      std::vector<std::shared_ptr<const fem::Grain>>{
+                          std::make_shared<fem::EndBurnerGrain>(-50.0, 10.0, 0.009, fem::BurnFace::aft, 5.0),
+                          std::make_shared<fem::UniformGrain>(0.006, 0.002)},
+                      std::vector<fem::PointMass>{});
+  const fluid::FlowModel flow = paper_flow();
+  for (const fem::Body& body : bodies) {
+    const dyn::RocketLoads loads(body, flow);
+    const dyn::PlanarFlight flight(body, 0.0, 90.0);
+    const numerics::GaussRule& rule = numerics::gauss_legendre(64);
+    for (double t : {0.0, 0.7, 2.0}) {
+      // Mdot jumps at a burning front: the rule runs on each side of it (the grain's breakpoints).
+      std::vector<double> x, w;
+      for (int e = 0; e < body.mesh().element_count(); ++e) {
+        const double a = body.mesh().x[body.mesh().elements[e].n0], b = body.mesh().x[body.mesh().elements[e].n1];
+        fem::for_each_smooth_piece(body.element_grain(e), a, b, t, [&](double pa, double pb) {
+          for (int q = 0; q < rule.size(); ++q) {
+            x.push_back(pa + 0.5 * (pb - pa) * (rule.points[q] + 1.0));
+            w.push_back(0.5 * (pb - pa) * rule.weights[q]);
+          }
+        });
+      }
+      const fem::QuasiStaticAxialForce bore(body, x);
+      std::vector<double> Mdot(x.size());
+      const fem::Body::MassMoments mm = body.mass_moments(t);
+      const double x_cm = mm.first / mm.mass;
+      bore.mass_flow(t, Mdot);
+      double D = 0.0;
+      for (std::size_t i = 0; i < x.size(); ++i) D -= 2.0 * w[i] * (x[i] - x_cm) * Mdot[i];
+      const dyn::PlanarDrive d = flight.drive(t, loads.at(t));
+      ASSERT_GT(D, 0.0) << t;
+      EXPECT_NEAR(d.jet_damping, D, 1e-10 * D) << t;
+      EXPECT_NEAR(d.inertia, mm.second - mm.mass * x_cm * x_cm, 1e-12 * d.inertia) << t;
+    }
+  }
 }
