@@ -116,17 +116,17 @@ void expect_refused(const std::string& name, const std::string& set, const std::
 }  // namespace
 
 TEST(CliPlanar, BadPlanarAndGimbalKeysAreRefused) {
-  expect_refused("flight", "--set 'model.flight=\"curved\"'", "model.flight = \"curved\"");
-  expect_refused("rate_straight", "--set flight.theta_rate0=0.5", "flight.theta_rate0 = 0.5");
-  expect_refused("vel_straight", "--set flight.lateral_velocity0=2", "flight.lateral_velocity0 = 2");
+  expect_refused("flight", "--set 'model.flight=\"curved\"'", "model.flight = \"curved\": must be one of straight | planar");
+  expect_refused("rate_straight", "--set flight.theta_rate0=0.5", "flight.theta_rate0 = 0.5: needs model.flight");
+  expect_refused("vel_straight", "--set flight.lateral_velocity0=2", "flight.lateral_velocity0 = 2: needs model.flight");
   const std::string planar = "--set 'model.flight=\"planar\"' ";
   expect_refused("times_start", planar + "--set 'flow.gimbal_angle.times=[0.1, 0.2]' --set 'flow.gimbal_angle.values=[0, 0.01]'",
-                 "flow.gimbal_angle.times[0] = 0.1");
+                 "flow.gimbal_angle.times[0] = 0.1: must start at 0");
   expect_refused("times_order", planar + "--set 'flow.gimbal_angle.times=[0, 0.2, 0.2]' --set 'flow.gimbal_angle.values=[0, 0.01, 0]'",
-                 "flow.gimbal_angle.times[2] = 0.2");
+                 "flow.gimbal_angle.times[2] = 0.2: must increase strictly");
   expect_refused("lengths", planar + "--set 'flow.gimbal_angle.times=[0, 0.2]' --set 'flow.gimbal_angle.values=[0, 0.01, 0]'",
                  "flow.gimbal_angle.values = 3 values");
   expect_refused("too_large", planar + "--set 'flow.gimbal_angle.times=[0, 0.2]' --set 'flow.gimbal_angle.values=[0, 2]'",
-                 "flow.gimbal_angle.values[1] = 2");
-  expect_refused("values_only", planar + "--set 'flow.gimbal_angle.values=[0, 0.01]'", "flow.gimbal_angle.times");
+                 "flow.gimbal_angle.values[1] = 2: must satisfy");
+  expect_refused("values_only", planar + "--set 'flow.gimbal_angle.values=[0, 0.01]'", "flow.gimbal_angle.times: needed with");
 }
