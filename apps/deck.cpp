@@ -528,6 +528,10 @@ Deck parse_deck(toml::table root, const std::vector<std::string>& overrides,
   d.model.pressure_tension = choice(r, "model.pressure_tension", PressureTension::wall);
   d.flow.model.distributed.pressure_effective_tension = d.model.pressure_tension == PressureTension::effective;
   d.model.mass_rate_term = r.boolean("model.mass_rate_term").value_or(false);
+  d.model.end_loads = choice(r, "model.end_loads", EndLoads::axis_fixed);
+  d.model.gas_coriolis = r.boolean("model.gas_coriolis").value_or(false);
+  // model.pipe_flow applies both of the flow's terms, model.gas_coriolis the Coriolis one alone.
+  d.flow.model.distributed.coriolis = d.model.gas_coriolis || d.flow.model.distributed.pipe_flow;
 
   d.modes.count = count_at_least(r, "modes.count", 6, 1);
   d.modes.time = non_negative("modes.time", r.number("modes.time").value_or(0.0));

@@ -19,6 +19,19 @@
 
 namespace vmbeam::app {
 
+/// model.end_loads: whether the closure and nozzle forces turn with the deflected ends
+/// (docs/flow_terms.md Sec. 5).
+enum class EndLoads {
+  axis_fixed,  ///< along the body's x axis (the paper's)
+  follower,    ///< along the end tangents: the load stiffness K_F at the end nodes
+};
+
+template <>
+struct OptionNames<EndLoads> {
+  static constexpr std::array<std::pair<EndLoads, std::string_view>, 2> table{
+      {{EndLoads::axis_fixed, "axis-fixed"}, {EndLoads::follower, "follower"}}};
+};
+
 /// grain.kind: how the propellant of a segment is laid out and burns (README "The grain").
 enum class GrainKind {
   uniform,     ///< uniform along the segment, burning at a constant rate (paper 5.15)
@@ -125,6 +138,8 @@ struct ModelSpec {
   AxialForceModel axial_force = AxialForceModel::dynamic;
   PressureTension pressure_tension = PressureTension::wall;
   bool mass_rate_term = false;
+  EndLoads end_loads = EndLoads::axis_fixed;  ///< model.end_loads
+  bool gas_coriolis = false;                  ///< model.gas_coriolis (the Coriolis term alone)
 };
 
 struct ModesSpec {

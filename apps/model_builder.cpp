@@ -60,7 +60,8 @@ fem::MassScheme mass_scheme(const Deck& deck) { return deck.mesh.mass; }
 
 dyn::LateralForceModel lateral_force_model(const Deck& deck) {
   return {deck.model.axial_force == AxialForceModel::dynamic,
-          deck.model.pressure_tension == PressureTension::effective};
+          deck.model.pressure_tension == PressureTension::effective,
+          deck.model.end_loads == EndLoads::follower};
 }
 
 }  // namespace vmbeam::app

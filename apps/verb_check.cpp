@@ -151,6 +151,10 @@ nlohmann::json check_report(const Deck& deck) {
     j["flow"] = flow_report(deck.flow, deck.flow_context, t0, grain_mass_flow(deck, t0), ends.thrust() / mm.mass);
   }
   j["mach_max"] = j["flow"]["mach_max"];  // the chamber Mach number, also at the top level
+  // The lateral flow terms and end loads that run applies (docs/flow_terms.md).
+  j["flow"]["options"]["gas_coriolis"] = deck.model.gas_coriolis;
+  j["flow"]["options"]["coriolis"] = deck.flow.model.distributed.coriolis;
+  j["flow"]["options"]["end_loads"] = std::string(option_name(deck.model.end_loads));
   const auto modes = deck_frozen_modes(deck, body, t0, 3);
   j["modes"] = modes_json(modes);
   return j;
@@ -177,6 +181,9 @@ int verb_check(const Deck& deck, const VerbOptions& opt) {
   fmt::print("  explicit step limit    {:.6g}  (axial {:.6g}, lateral {:.6g})\n", j["explicit_dt_limit"].get<double>(),
              j["explicit_dt_limit_axial"].get<double>(), j["explicit_dt_limit_lateral"].get<double>());
   fmt::print("{}", flow_report_text(j["flow"]));
+  fmt::print("  lateral flow terms     centrifugal m_F v^2 {}, Coriolis 2 m_F v y_xt {}; end loads {}\n",
+             deck.flow.model.distributed.pipe_flow ? "on" : "off", deck.flow.model.distributed.coriolis ? "on" : "off",
+             j["flow"]["options"]["end_loads"].get<std::string>());
   if (j.contains("port")) fmt::print("{}", port_report_text(j["port"]));
   auto list = [](const nlohmann::json& a) {
     std::string s;

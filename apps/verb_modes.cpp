@@ -29,7 +29,16 @@ int verb_modes(const Deck& deck, const VerbOptions& opt) {
                          " axial at most); refine " + deck.elements_key(0));
   }
   const dyn::FrozenModes modes = deck_frozen_modes(deck, body, t, count);
-  const nlohmann::json j = modes_json(modes);
+  const RigidRotation rot = rigid_rotation(deck, body, t);
+  nlohmann::json j = modes_json(modes);
+  // The rotation about the centre of mass in the rigid subspace, for both end-load models
+  // (docs/flow_terms.md Sec. 6): w^2 = int P dx / I axis-fixed, 0 with follower loads.
+  j["end_loads"] = std::string(option_name(deck.model.end_loads));
+  j["rigid_rotation"] = {{"inertia", rot.inertia},
+                         {"integral_P", rot.integral_P},
+                         {"end_moment", rot.end_moment},
+                         {"axis_fixed_omega2", rot.axis_fixed_omega2},
+                         {"follower_omega2", rot.follower_omega2}};
   if (opt.out) {
     OutputFolder folder(*opt.out);
     write_mode_shapes(folder, body.mesh(), modes);
@@ -55,10 +64,24 @@ int verb_modes(const Deck& deck, const VerbOptions& opt) {
   table("Axial", modes.axial);
   table("Lateral, unstressed", modes.lateral_unstressed);
   table("Lateral, prestressed by the quasi-static axial force", modes.lateral);
-  fmt::print("\nUnder the axis-fixed prestress the rigid rotation is no longer a zero-frequency mode:\n"
-             "its frequency above is the stiffness of int P dx acting on a rigid turn, not a flexible mode.\n"
-             "Frequencies are those of the full basis (rigid modes included). \"rel. error\" is the estimated\n"
-             "round-off of each frequency against the exact eigenvalue of the element model (not the\n"
+  auto signed_sqrt = [](double w2) { return std::copysign(std::sqrt(std::abs(w2)), w2); };
+  fmt::print("\nRigid rotation about the centre of mass in the rigid subspace (r^T K r / r^T M r):\n"
+             "  axis-fixed end loads  {:.6f} rad/time  (int P dx = {:.6g}, inertia {:.6g})\n"
+             "  follower end loads    {:.6f} rad/time  (int P dx - [P (x - x_cm)] = {:.3g})\n",
+             signed_sqrt(rot.axis_fixed_omega2), rot.integral_P, rot.inertia, signed_sqrt(rot.follower_omega2),
+             rot.integral_P - rot.end_moment);
+  if (deck.model.end_loads == EndLoads::axis_fixed) {
+    fmt::print("\nUnder the axis-fixed prestress (model.end_loads = \"axis-fixed\") the rigid rotation is no longer a\n"
+               "zero-frequency mode: its frequency above is the stiffness of int P dx acting on a rigid turn, not a\n"
+               "flexible mode.\n");
+  } else {
+    fmt::print("\nWith follower end loads (model.end_loads = \"follower\") the prestressed lateral problem is\n"
+               "non-symmetric (dense eigen-solve, the rigid subspace deflated); the rigid rotation is a zero mode\n"
+               "again, a defective pair with the translation, and its printed frequency is the round-off of K on a\n"
+               "rigid turn.\n");
+  }
+  fmt::print("Frequencies are those of the full basis (rigid modes included). \"rel. error\" is the\n"
+             "estimated round-off of each frequency against the exact eigenvalue of the element model (not the\n"
              "discretization error); a translation, and the rotation without prestress, are exact zeros.\n");
   if (opt.out) fmt::print("\nWrote {}/modes.json, axial_modes.csv, lateral_modes.csv and modes.pvd with its .vtu files\n", opt.out->given());
   return 0;

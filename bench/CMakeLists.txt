@@ -18,3 +18,8 @@ target_include_directories(vmbeam_bench_grains PRIVATE ${PROJECT_SOURCE_DIR})  #
 add_executable(vmbeam_banded_floor bench_banded_floor.cpp)
 target_link_libraries(vmbeam_banded_floor
   PRIVATE vmbeam_dynamics CLI11::CLI11 LAPACK::LAPACK vmbeam_warnings)
+
+# vmbeam_bench_flow_terms: the lateral step with and without the Coriolis term and follower
+# end loads (docs/flow_terms.md Sec. 7).
+add_executable(vmbeam_bench_flow_terms bench_flow_terms.cpp)
+target_link_libraries(vmbeam_bench_flow_terms PRIVATE vmbeam_dynamics vmbeam_warnings)

@@ -21,7 +21,12 @@ LateralSystem::LateralSystem(const fem::Body& body, fem::MassScheme scheme, int 
       P_e_(body.mesh().element_count(), 0.0),
       f_ext_(Eigen::VectorXd::Zero(size())),
       pipe_flow_(loads.flow().distributed.pipe_flow),
-      Mdot_q_(pipe_flow_ ? sm_.quadrature_x().size() : 0, 0.0) {}
+      Mdot_q_(pipe_flow_ ? sm_.quadrature_x().size() : 0, 0.0),
+      coriolis_(loads.flow().distributed.coriolis),
+      coriolis_q_(coriolis_ ? sm_.quadrature_x().size() : 0, 0.0) {
+  if (coriolis_) slope_rate_.emplace(sm_);
+  if (model_.follower_end_loads) follower_.emplace(body.mesh(), sm_.assembler(), K_);
+}
 
 void LateralSystem::couple(const AxialSystem& axial, const Eigen::VectorXd& u_axial) {
   axial_ = &axial;
@@ -77,8 +82,28 @@ void LateralSystem::update(double t) {
     for (Eigen::Index i = 0; i < K_.nonZeros(); ++i) k[i] += kg[i];
   }
 
+  if (follower_) add_follower_stiffness(load, pressure_tension);
+  if (coriolis_) add_flow_damping(t);
+
   f_ext_[0] = load.ends.lateral;  // y at the nozzle end (node 0, dof 0)
   set_relieved_force(f_ext_);
+}
+
+void LateralSystem::add_flow_damping(double t) {
+  // C_F = int 2 m_F v N N'^T dx with 2 m_F v = -2 Mdot(x) (docs/flow_terms.md Sec. 2-3): the
+  // gas's Coriolis force in the bending bore, Paidoussis 1998 eq. 3.38 with the paper's
+  // Mdot(x) of 4.1 (what burns forward of x flows aft through x).
+  quasi_static_.mass_flow(t, coriolis_q_);
+  for (double& c : coriolis_q_) c = fluid::coriolis_slope_rate_coefficient(c);
+  // Without the mass-rate term nothing else writes C: start from zero.
+  if (!FieldSystem::has_damping()) fem::Assembler::clear(C_);
+  slope_rate_->add(coriolis_q_, C_);
+}
+
+void LateralSystem::add_follower_stiffness(const LoadState& load, double pressure_tension) {
+  // The end values of the axial force the lateral equation sees: the end forces, less p A_F
+  // under the effective tension (docs/flow_terms.md Sec. 5).
+  follower_->add(load.ends.nozzle - pressure_tension, load.ends.forward - pressure_tension, K_);
 }
 
 }  // namespace vmbeam::dyn

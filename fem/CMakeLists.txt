@@ -17,6 +17,8 @@ add_library(vmbeam_fem
   cholmod_shift_invert.cpp
   modal_analysis.cpp
   quasi_static_force.cpp
+  gyroscopic_matrix.cpp
+  follower_load.cpp
 )
 vmbeam_export_headers(vmbeam_fem fem INSTALL)
 target_link_libraries(vmbeam_fem

@@ -11,12 +11,15 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Eigenvalues>
+
 #include "fem/cholmod_shift_invert.h"
 #include "fem/rigid_modes.h"
 #include "fem/square_root_pencil.h"
 #include "fem/square_root_shift_invert.h"
 #include "numerics/gauss_legendre.h"
 #include "numerics/number_text.h"
+#include "numerics/parameter_error.h"
 
 namespace vmbeam::fem {
 
@@ -489,6 +492,106 @@ ModalResult solve_modes(const SpMat& K, const SpMat& M, const Mesh& mesh, Field 
     mode.eigenvalue_error = (mode.eigenvalue - result.shift) * mode.residual;
     modes.push_back(std::move(mode));
   }
+  classify(modes, cl, options, mesh, result);
+  return result;
+}
+
+ModalResult solve_modes_general(const SpMat& K, const SpMat& M, const Mesh& mesh, Field field,
+                                const ModalOptions& options) {
+  const Eigen::Index n = K.rows();
+  if (n > max_dense_modal_size) {
+    throw numerics::ParameterError("dofs", static_cast<double>(n),
+                                   "the dense non-symmetric eigen-solve takes at most " +
+                                       std::to_string(max_dense_modal_size) + " dofs; use fewer elements");
+  }
+  const Classifier cl(M, mesh, field);
+  const Eigen::MatrixXd Md(M), Kd(K);
+  const Eigen::LLT<Eigen::MatrixXd> llt(Md);
+  if (llt.info() != Eigen::Success) throw std::invalid_argument("solve_modes_general: M not positive definite");
+  const double eps = std::numeric_limits<double>::epsilon();
+  // A = L^-1 K L^-T: the similarity keeps the eigenvalues of the pencil (K, M).
+  Eigen::MatrixXd A = llt.matrixL().solve(Kd);
+  A = llt.matrixL().solve(A.transpose()).transpose();
+
+  // Is the rigid subspace invariant, K R = M R X? Then the rigid eigenvalues are those of the
+  // 2 x 2 (or 1 x 1) X exactly, and the flexible ones those of A on the orthogonal complement
+  // of L^T R (A is block triangular in that basis). Follower end loads make it so, with X a
+  // Jordan block at zero (docs/flow_terms.md Sec. 6): deflating it keeps its round-off, of
+  // order sqrt(eps ||A||) in a dense solve of the whole, out of every eigenvalue.
+  const Eigen::MatrixXd& R = cl.rb.vectors;
+  Eigen::MatrixXd KR = Kd * R;
+  // A translation is a zero-energy motion of every stiffness here (K_EI, K_G and K_F act on
+  // slopes and curvatures), so its K R column is zero; what the product gives is round-off of
+  // order eps ||K_EI||, which a defective X would raise to its square root (about 0.3 rad/s on
+  // the paper deck) in the rigid eigenvalues.
+  for (Eigen::Index c = 0; c < R.cols(); ++c) {
+    const bool translation = (R.col(c).array() == 0.0 || R.col(c).array() == 1.0).all();
+    if (translation) KR.col(c).setZero();
+  }
+  const Eigen::MatrixXd X = cl.G.solve(R.transpose() * KR);
+  const double floor = 1e3 * eps * Kd.norm() * R.norm();
+  const bool invariant = (KR - cl.MR * X).norm() <= std::max(1e-8 * KR.norm(), floor);
+
+  std::vector<Mode> modes;
+  auto add_mode = [&](double eigenvalue, double imag, const Eigen::VectorXd& phi, double error) {
+    Mode mode;
+    mode.eigenvalue = eigenvalue;
+    mode.omega = std::copysign(std::sqrt(std::abs(eigenvalue)), eigenvalue);
+    mode.shape = phi / std::sqrt(phi.dot(M * phi));
+    mode.field = dominant_field(M, mode.shape, field);
+    fix_sign(mode.shape, field, mode.field);
+    mode.rigid_content = cl.rigid_content(mode.shape);
+    const Eigen::VectorXd Kp = K * mode.shape, Mp = M * mode.shape;
+    const double denom = Kp.norm() + std::abs(mode.eigenvalue) * Mp.norm();
+    mode.residual = denom > 0.0 ? (Kp - mode.eigenvalue * Mp).norm() / denom : 0.0;
+    mode.eigenvalue_error = std::abs(imag) + error;
+    modes.push_back(std::move(mode));
+  };
+  const int keep = options.count + static_cast<int>(R.cols()) + 4;
+  auto add_sorted = [&](const Eigen::MatrixXd& B, const Eigen::MatrixXd& basis, int limit) {
+    const Eigen::EigenSolver<Eigen::MatrixXd> es(B);
+    if (es.info() != Eigen::Success) {
+      throw ModalAccuracyError(ModalAccuracyError::Check::convergence, 0.0, 0.0, mesh.element_count(),
+                               finest_segment(mesh), "the dense eigensolver did not converge");
+    }
+    const Eigen::VectorXcd lambda = es.eigenvalues();
+    std::vector<Eigen::Index> order(static_cast<std::size_t>(lambda.size()));
+    std::iota(order.begin(), order.end(), Eigen::Index{0});
+    std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return lambda(a).real() < lambda(b).real(); });
+    const double backward = eps * static_cast<double>(B.rows()) * B.norm();
+    for (std::size_t k = 0; k < order.size() && static_cast<int>(k) < limit; ++k) {
+      const Eigen::Index j = order[k];
+      const Eigen::VectorXd z = basis * es.eigenvectors().col(j).real();
+      add_mode(lambda(j).real(), lambda(j).imag(), llt.matrixU().solve(z), backward);
+    }
+  };
+  if (invariant) {
+    // The rigid eigenvalues from X; the shapes are the rigid motions themselves (a defective
+    // X has one eigenvector: the other is its Jordan partner, the rotation).
+    const Eigen::EigenSolver<Eigen::MatrixXd> ex(X, false);
+    Eigen::MatrixXd Rm = R;  // M-orthogonal rigid shapes: the rotation about the centre of mass
+    for (Eigen::Index c = 1; c < Rm.cols(); ++c)
+      for (Eigen::Index b = 0; b < c; ++b) Rm.col(c) -= (Rm.col(b).dot(Md * Rm.col(c)) / Rm.col(b).dot(Md * Rm.col(b))) * Rm.col(b);
+    std::vector<double> rigid_values;
+    for (Eigen::Index k = 0; k < ex.eigenvalues().size(); ++k) rigid_values.push_back(ex.eigenvalues()(k).real());
+    std::sort(rigid_values.begin(), rigid_values.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+    // A rigid eigenvalue of X is exact but for the round-off of K on the rigid motions, which
+    // is all there is in it when it should be zero: its error is taken as its size.
+    for (Eigen::Index c = 0; c < Rm.cols(); ++c) {
+      const double value = rigid_values[static_cast<std::size_t>(c)];
+      add_mode(value, 0.0, Rm.col(c), std::abs(value));
+    }
+    // An orthonormal basis Q_W of the complement of L^T R, from a full QR.
+    const Eigen::MatrixXd ZR = llt.matrixU() * R;
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(ZR);
+    const Eigen::MatrixXd Q = qr.householderQ();
+    const Eigen::MatrixXd QW = Q.rightCols(n - R.cols());
+    add_sorted(QW.transpose() * A * QW, QW, keep);
+  } else {
+    add_sorted(A, Eigen::MatrixXd::Identity(n, n), keep);
+  }
+  ModalResult result;
+  std::stable_sort(modes.begin(), modes.end(), [](const Mode& a, const Mode& b) { return a.eigenvalue < b.eigenvalue; });
   classify(modes, cl, options, mesh, result);
   return result;
 }

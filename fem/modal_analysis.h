@@ -127,4 +127,26 @@ double check_modal_accuracy(const StructuralMatrices& sm, const SparseMatrix& M,
 ModalResult solve_modes(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatrix<double>& M,
                         const Mesh& mesh, Field field, const ModalOptions& options);
 
+/// The largest system solve_modes_general takes (dofs): its dense QR algorithm costs
+/// about 25 n^3 flops and 3 n^2 doubles.
+inline constexpr int max_dense_modal_size = 3000;
+
+/// K phi = lambda M phi for a K that need not be symmetric (follower end loads,
+/// fem::FollowerEndLoads), M symmetric positive definite: M = L L^T, the standard problem
+/// L^-1 K L^-T z = lambda z by Eigen's dense real Schur (EigenSolver), phi = L^-T z. Dense on
+/// purpose: a follower-loaded free-free body has a defective double zero (the rotation maps
+/// onto the translation, docs/flow_terms.md Sec. 6), on which a Krylov shift-invert solver
+/// converges poorly and to ill-defined vectors, and at the sizes of a slender-body model
+/// (a few hundred dofs) the dense solve takes milliseconds. When the rigid subspace is
+/// invariant (K R = M R X, as under follower loads) it is deflated exactly: the rigid
+/// eigenvalues are those of X and their shapes the M-orthogonal rigid motions, the flexible
+/// ones come from the complement. Eigenvalues are the real parts
+/// (a complex pair, i.e. flutter, keeps its real part and reports |Im lambda| in
+/// eigenvalue_error); shapes are the real parts of the eigenvectors, M-normalized;
+/// `residual` is ||K phi - lambda M phi|| / (||K phi|| + |lambda| ||M phi||). The rigid
+/// count is checked as in solve_modes. More than max_dense_modal_size dofs throw
+/// numerics::ParameterError naming "dofs".
+ModalResult solve_modes_general(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatrix<double>& M,
+                                const Mesh& mesh, Field field, const ModalOptions& options);
+
 }  // namespace vmbeam::fem

@@ -33,6 +33,12 @@ double pipe_flow_coriolis_damping(double m_F, double v_x) {
 
 double pipe_flow_coriolis_damping(const FlowState& s) { return 2.0 * s.momentum_per_length(); }
 
+double coriolis_slope_rate_coefficient(double mass_flow) {
+  detail::require_finite("mass_flow", mass_flow);
+  // m_F v_x = -rho A_F Mdot / (rho A_F): the density cancels (4.4).
+  return -2.0 * mass_flow;
+}
+
 double pressure_effective_tension(double p, double flow_area) {
   detail::require_non_negative("chamber_pressure", p);
   detail::require_positive("flow_area", flow_area);
@@ -43,10 +49,8 @@ DistributedFlowCoefficients distributed_coefficients(const FlowState& s,
                                                      const DistributedFlowOptions& options) {
   DistributedFlowCoefficients c;
   c.jet_damping = jet_damping_coefficient(s);
-  if (options.pipe_flow) {
-    c.slope_rate_damping = pipe_flow_coriolis_damping(s);
-    c.tension += pipe_flow_centrifugal_tension(s);
-  }
+  if (options.pipe_flow || options.coriolis) c.slope_rate_damping = pipe_flow_coriolis_damping(s);
+  if (options.pipe_flow) c.tension += pipe_flow_centrifugal_tension(s);
   if (options.pressure_effective_tension) c.tension += pressure_effective_tension(s.p, s.flow_area);
   return c;
 }

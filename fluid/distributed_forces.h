@@ -33,6 +33,9 @@ double pipe_flow_centrifugal_tension(const FlowState& s);
 double pipe_flow_coriolis_damping(double m_F, double v_x);
 /// The gyroscopic coefficient at a section.
 double pipe_flow_coriolis_damping(const FlowState& s);
+/// The same from the mass flow Mdot(x) toward the nozzle alone: 2 m_F v_x = -2 Mdot(x)
+/// (4.1, 4.4), finite where the gas has no density yet (docs/flow_terms.md Sec. 2).
+double coriolis_slope_rate_coefficient(double mass_flow);
 
 /// Effective-tension correction of a pressurised tube: dP = -p A_F, the resultant of the
 /// internal pressure on the curved wall (Paidoussis 1998, eqs. 4.13-4.17; Palmer & Baldry,
@@ -42,8 +45,13 @@ double pressure_effective_tension(double p, double flow_area);
 
 /// Which beyond-the-paper terms to include; the defaults are the paper's model.
 struct DistributedFlowOptions {
-  bool pipe_flow = false;                   ///< m_F v^2 and 2 m_F v y_xt terms
+  /// The centrifugal m_F v^2 term in the lateral field's K_G (and, in the section
+  /// coefficients below, also the 2 m_F v y_xt coefficient, as before).
+  bool pipe_flow = false;
   bool pressure_effective_tension = false;  ///< -p A_F
+  /// The Coriolis term 2 m_F v y_xt with its jet damping in the lateral field's C
+  /// (docs/flow_terms.md). The deck turns it on with model.gas_coriolis or model.pipe_flow.
+  bool coriolis = false;
 };
 
 /// All coefficients at one section, for the FE side to integrate at quadrature points.

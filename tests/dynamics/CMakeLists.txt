@@ -22,3 +22,12 @@ vmbeam_add_test(dynamics_fe_galerkin_tests LABEL verification
 vmbeam_add_test(dynamics_solver_backend_tests LABEL verification
   SOURCES test_solver_backends.cpp
   LIBS vmbeam_dynamics)
+
+# The gas's Coriolis term and follower end loads in the lateral field (docs/flow_terms.md).
+vmbeam_add_test(dynamics_flow_terms_tests LABEL verification
+  SOURCES test_flow_terms.cpp
+  LIBS vmbeam_dynamics)
+vmbeam_add_test(dynamics_flow_terms_allocation_tests LABEL unit
+  SOURCES test_flow_terms_no_allocation.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_malloc.cpp
+  LIBS vmbeam_dynamics)
+set_target_properties(dynamics_flow_terms_allocation_tests PROPERTIES ENABLE_EXPORTS ON)

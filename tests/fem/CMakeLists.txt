@@ -36,3 +36,7 @@ vmbeam_add_test(fem_mass_scheme_tests LABEL verification
 vmbeam_add_test(fem_port_grain_tests LABEL verification
   SOURCES test_port_grain.cpp
   LIBS vmbeam_fem vmbeam_fluid)
+# The rigid-rotation pseudo-mode under axis-fixed and follower end loads; the flow-term keys.
+vmbeam_add_test(fem_follower_modes_tests LABEL verification
+  SOURCES test_follower_modes.cpp
+  LIBS vmbeam_app nlohmann_json::nlohmann_json)
