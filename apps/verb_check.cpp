@@ -212,6 +212,10 @@ nlohmann::json check_report(const Deck& deck) {
   }
   j["flight"] = flight_report(deck, body);
   j["mach_max"] = j["flow"]["mach_max"];  // the chamber Mach number, also at the top level
+  // The lateral flow terms and end loads that run applies (docs/flow_terms.md).
+  j["flow"]["options"]["gas_coriolis"] = deck.model.gas_coriolis;
+  j["flow"]["options"]["coriolis"] = deck.flow.model.distributed.coriolis;
+  j["flow"]["options"]["end_loads"] = std::string(option_name(deck.model.end_loads));
   const auto modes = deck_frozen_modes(deck, body, t0, 3);
   j["modes"] = modes_json(modes);
   return j;
@@ -239,6 +243,9 @@ int verb_check(const Deck& deck, const VerbOptions& opt) {
              j["explicit_dt_limit_axial"].get<double>(), j["explicit_dt_limit_lateral"].get<double>());
   fmt::print("{}", flow_report_text(j["flow"]));
   fmt::print("{}", flight_report_text(j["flight"]));
+  fmt::print("  lateral flow terms     centrifugal m_F v^2 {}, Coriolis 2 m_F v y_xt {}; end loads {}\n",
+             deck.flow.model.distributed.pipe_flow ? "on" : "off", deck.flow.model.distributed.coriolis ? "on" : "off",
+             j["flow"]["options"]["end_loads"].get<std::string>());
   if (j.contains("port")) fmt::print("{}", port_report_text(j["port"]));
   auto list = [](const nlohmann::json& a) {
     std::string s;
