@@ -1,5 +1,6 @@
 #include "apps/series_setup.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -11,6 +12,8 @@
 #include "dynamics/rigid_flight.h"
 #include "dynamics/series/quasi_static.h"
 #include "fem/grain.h"
+#include "fem/port_grain.h"
+#include "fem/table_grain.h"
 #include "fluid/pressure_history.h"
 
 namespace vmbeam::app {
@@ -42,33 +45,69 @@ bool paper_body(const Deck& deck, const fem::Body& body) {
 }  // namespace
 
 std::vector<double> galerkin_breakpoints(const Deck& deck, const fem::Body& body) {
-  // The pieces on which each segment's grain is smooth at time t (fem::for_each_smooth_piece).
-  auto inner = [&](std::size_t k, double t) {
-    const SegmentSpec& s = deck.segments[k];
-    std::vector<double> b;
-    fem::for_each_smooth_piece(body.segment_grain(static_cast<int>(k)), s.x_aft, s.x_fwd, t, [&](double, double e) {
-      if (e < s.x_fwd) b.push_back(e);
-    });
-    return b;
-  };
+  // Segment junctions and the breakpoints at t = 0 (a table's x entries, a port grain's
+  // stations): fixed panel ends. Breakpoints that move are galerkin_breakpoints_at's.
   std::vector<double> all;
   for (std::size_t k = 0; k < deck.segments.size(); ++k) {
-    const std::vector<double> b0 = inner(k, 0.0);
-    // 256 samples of [0, t_end]: a burning front (end-burner, or a tapered grain after its
-    // first burnout) moves; a table's x entries stay.
-    for (int j = 1; j <= 256; ++j) {
-      const double t = deck.solver.t_end * j / 256.0;
-      if (inner(k, t) != b0) {
-        throw InputError(deck.segments[k].grain.key + ".kind", std::string(option_name(deck.segments[k].grain.kind)),
-                         "has a breakpoint that moves along the body by t = " + format_value(t) +
-                             " (a burning front); the Galerkin series integrates its modal matrices on panels fixed "
-                             "in time: use run, or end solver.t_end before the front moves");
-      }
-    }
-    if (k > 0) all.push_back(deck.segments[k].x_aft);
-    all.insert(all.end(), b0.begin(), b0.end());
+    const SegmentSpec& s = deck.segments[k];
+    if (k > 0) all.push_back(s.x_aft);
+    fem::for_each_smooth_piece(body.segment_grain(static_cast<int>(k)), s.x_aft, s.x_fwd, 0.0, [&](double, double e) {
+      if (e < s.x_fwd) all.push_back(e);
+    });
   }
   return all;
+}
+
+std::function<void(double, std::vector<double>&)> galerkin_breakpoints_at(const Deck& deck, const fem::Body& body) {
+  struct Piece {
+    const fem::Grain* grain;
+    double a, b;
+  };
+  std::vector<Piece> pieces;
+  for (std::size_t k = 0; k < deck.segments.size(); ++k) {
+    pieces.push_back({&body.segment_grain(static_cast<int>(k)), deck.segments[k].x_aft, deck.segments[k].x_fwd});
+  }
+  // fem::for_each_smooth_piece at t: every point inside a segment where its grain's m_prop
+  // or rate is not smooth (the front, the point burning out, a port's faces and wall
+  // crossings, and the fixed ones again, which the series finds on panel ends).
+  return [pieces](double t, std::vector<double>& out) {
+    for (const Piece& p : pieces) {
+      fem::for_each_smooth_piece(*p.grain, p.a, p.b, t, [&](double, double e) {
+        if (e < p.b) out.push_back(e);
+      });
+    }
+  };
+}
+
+std::vector<double> galerkin_events(const Deck& deck, const fem::Body& body) {
+  std::vector<double> ev;
+  const double t_end = deck.solver.t_end;
+  auto add = [&](double t) {
+    if (std::isfinite(t) && t > 0.0 && t <= t_end) ev.push_back(t);
+  };
+  for (std::size_t k = 0; k < deck.segments.size(); ++k) {
+    const fem::Grain& g = body.segment_grain(static_cast<int>(k));
+    // m_prop(x, .) has a kink in t where it reaches zero: at the first and the last point's
+    // burnout (a tapered grain's two burnout times, an end-burner's burnout, the uniform
+    // burn's with a case mass).
+    add(g.burnout_time());
+    add(g.depletion_time());
+    if (const auto* table = dynamic_cast<const fem::TableGrain*>(&g)) {
+      for (double t : table->t()) add(t);  // the rate is constant between rows (G1.2)
+    }
+    if (const auto* port = dynamic_cast<const fem::PortGrain*>(&g)) {
+      // The radii are C^1 Hermite cubics between the burn's rows (second derivatives jump
+      // there), and the equilibrium pressure is linear between them (docs/grains.md Sec. 4.6).
+      add(port->web_burnout_time());
+      const double dt = port->history().dt;
+      if (dt > 0.0) {
+        for (long i = 1; static_cast<double>(i) * dt <= t_end; ++i) add(static_cast<double>(i) * dt);
+      }
+    }
+  }
+  std::sort(ev.begin(), ev.end());
+  ev.erase(std::unique(ev.begin(), ev.end()), ev.end());
+  return ev;
 }
 
 series::GalerkinProblem galerkin_problem(const Deck& deck, const fem::Body& body) {
@@ -80,6 +119,8 @@ series::GalerkinProblem galerkin_problem(const Deck& deck, const fem::Body& body
   const fem::Body* b = &body;
   p.mass = [b](double x, double t) { return b->line_mass(b->mesh().locate(x), x, t); };
   p.breakpoints = galerkin_breakpoints(deck, body);
+  p.breakpoints_at = galerkin_breakpoints_at(deck, body);
+  p.events = galerkin_events(deck, body);
   const fluid::FlowModel flow = deck.flow.model;
   p.ends = [flow](double t) { return flow.end_forces(t, 0.0); };  // no gimbal: no jet term
   p.gravity_axial = deck.flight.gravity * std::sin(deck.flight.theta0_deg * std::numbers::pi / 180.0);

@@ -1,6 +1,7 @@
 // The series solution set up from a deck (the paper's closed form or the Galerkin series), sampled in the run's formats.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -32,14 +33,26 @@ SeriesKind series_kind(const Deck& deck);
 /// The paper's closed-form problem of a deck whose series_kind is closed_form.
 series::SeriesProblem series_problem(const Deck& deck);
 
-/// The body coordinates where m(x, t) of the deck's body is not smooth and stays so over
-/// [0, solver.t_end]: segment junctions and the grains' fixed breakpoints (a table's x
-/// entries). An InputError naming `<grain>.kind` when a breakpoint moves (a burning front).
+/// The body coordinates where m(x, t) of the deck's body is not smooth at t = 0: segment
+/// junctions and the grains' breakpoints then (a table's x entries, a port's stations), the
+/// fixed panel ends of the Galerkin quadrature.
 std::vector<double> galerkin_breakpoints(const Deck& deck, const fem::Body& body);
 
+/// The breakpoints of the deck's grains at any time t (fem::for_each_smooth_piece on each
+/// segment), moving ones included: an end-burner's front, the point of a tapered grain
+/// burning out between its two burnout times, a port grain's faces and wall crossings.
+/// `body` must outlive the function.
+std::function<void(double, std::vector<double>&)> galerkin_breakpoints_at(const Deck& deck, const fem::Body& body);
+
+/// The times in (0, solver.t_end] where m(x, t) or the end forces have a kink in t: every
+/// grain's burnout and depletion times, a table's rows, a port grain's web burnout and the
+/// rows of its burn (Hermite radii, linear equilibrium pressure between them).
+std::vector<double> galerkin_events(const Deck& deck, const fem::Body& body);
+
 /// The Galerkin problem of a deck (any series_kind): the case section of the first segment,
-/// m(x, t) of `body` (which must outlive the problem), the flow's end forces without gimbal,
-/// series.terms and series.lateral_terms, tolerance kGalerkinTolerance.
+/// m(x, t) of `body` (which must outlive the problem) with its fixed and moving breakpoints
+/// and its events, the flow's end forces without gimbal, series.terms and
+/// series.lateral_terms, tolerance kGalerkinTolerance.
 series::GalerkinProblem galerkin_problem(const Deck& deck, const fem::Body& body);
 
 /// The output times `run` would write: every output.every-th step of solver.dt up to

@@ -70,6 +70,12 @@ double DormandPrince::initial_step() {
   return std::min({100.0 * h0, h1, opt_.h_max});
 }
 
+void DormandPrince::restart() {
+  f_(t_, y_, k1_);
+  ++stats_.evaluations;
+  ++stats_.restarts;
+}
+
 void DormandPrince::advance_to(double t_target) {
   if (t_target < t_) {
     throw std::invalid_argument("DormandPrince: t = " + numerics::number_text(t_target) + " is before the current time " +

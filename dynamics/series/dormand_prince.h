@@ -25,6 +25,7 @@ struct AdaptiveStats {
   long steps = 0;
   long rejected = 0;
   long evaluations = 0;
+  long restarts = 0;  ///< restart() calls (events of the right-hand side)
 };
 
 /// The embedded pair of Dormand & Prince (J. Comput. Appl. Math. 6, 1980, pp. 19-26; table
@@ -44,6 +45,12 @@ class DormandPrince {
   /// Integrates to t_target >= time(). Throws std::runtime_error when the step count
   /// exceeds max_steps or the step size underflows (a stiff or singular system).
   void advance_to(double t_target);
+
+  /// Starts the next step afresh from the current (t, y): re-evaluates f there instead of
+  /// reusing the last stage (first same as last), keeping the proposed step. For a time
+  /// where f is not smooth in t (an event): no stage of the next step then carries values
+  /// from before it, even where f itself jumps.
+  void restart();
 
   /// The current time and state.
   double time() const { return t_; }

@@ -97,15 +97,42 @@ GalerkinSeries::Quadrature GalerkinSeries::make_quadrature(const GalerkinProblem
   return q;
 }
 
+template <class F>
+double GalerkinSeries::integrate(const GalerkinProblem& p, const Quadrature& quad, double t, F&& f, double upto) {
+  std::vector<double> cuts;
+  if (p.breakpoints_at) p.breakpoints_at(t, cuts);
+  std::sort(cuts.begin(), cuts.end());
+  const numerics::GaussRule& r = numerics::gauss_legendre(kRule);
+  double sum = 0.0;
+  auto piece = [&](double a, double b) {
+    const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
+    for (int j = 0; j < kRule; ++j) {
+      const double x = mid + half * r.points[j];
+      sum += half * r.weights[j] * p.mass(x, t) * f(x);
+    }
+  };
+  for (std::size_t k = 0; k < quad.a.size(); ++k) {
+    const double a = quad.a[k], b = std::min(quad.b[k], upto);
+    if (!(b > a)) break;
+    double s = a;
+    for (double c : cuts) {
+      if (c > s && c < b) {
+        piece(s, c);
+        s = c;
+      }
+    }
+    piece(s, b);
+  }
+  return sum;
+}
+
 double GalerkinSeries::mean_mass(const GalerkinProblem& p, const Quadrature& quad) {
-  double M = 0.0;
   for (Eigen::Index k = 0; k < quad.x.size(); ++k) {
     const double m = p.mass(quad.x[k], 0.0);
     require(std::isfinite(m) && m > 0.0, "mass", m,
             "the mass per length at x = " + numerics::number_text(quad.x[k]) + ", t = 0 must be positive");
-    M += quad.w[k] * m;
   }
-  return M / p.L;
+  return integrate(p, quad, 0.0, [](double) { return 1.0; }, 0.5 * p.L) / p.L;
 }
 
 GalerkinSeries::GalerkinSeries(GalerkinProblem problem, const GalerkinInitial& ic)
@@ -121,21 +148,10 @@ GalerkinSeries::GalerkinSeries(GalerkinProblem problem, const GalerkinInitial& i
   g_ = p_.gravity_axial;
   const Eigen::Index nq = quad_.x.size();
 
-  // Bases at the nodes. phi_0 = 1/sqrt(m_ref L) is the rigid translation, normalized like
-  // the elastic phi_i (int m_ref phi_i phi_j = delta_ij, AxialModes).
-  const double c0 = 1.0 / std::sqrt(m_ref_ * p_.L);
-  Phi_.resize(nq, na_);
-  dPhi_.resize(nq, N);
-  for (Eigen::Index k = 0; k < nq; ++k) {
-    Phi_(k, 0) = c0;
-    for (int i = 1; i <= N; ++i) {
-      Phi_(k, i) = axial_.phi(i, quad_.x[k]);
-      dPhi_(k, i - 1) = axial_.dphi(i, quad_.x[k]);
-    }
-  }
   w2_.resize(na_);
   phi_fwd_.resize(na_);
   phi_aft_.resize(na_);
+  const double c0 = 1.0 / std::sqrt(m_ref_ * p_.L);
   w2_[0] = 0.0;
   phi_fwd_[0] = phi_aft_[0] = c0;
   for (int i = 1; i <= N; ++i) {
@@ -144,25 +160,43 @@ GalerkinSeries::GalerkinSeries(GalerkinProblem problem, const GalerkinInitial& i
     phi_aft_[i] = axial_.phi(i, -0.5 * p_.L);
   }
   if (nl_ > 0) {
-    // Rigid translation 1/sqrt(m_ref L) and rotation x sqrt(12 / (m_ref L^3)), then psi_j.
-    const double cr = std::sqrt(12.0 / (m_ref_ * p_.L * p_.L * p_.L));
-    Psi_.resize(nq, nl_);
-    dPsi_.resize(nq, nl_);
-    for (Eigen::Index k = 0; k < nq; ++k) {
-      if (nr_ > 0) {
-        Psi_(k, 0) = c0;
-        dPsi_(k, 0) = 0.0;
-        Psi_(k, 1) = cr * quad_.x[k];
-        dPsi_(k, 1) = cr;
-      }
-      for (int j = 1; j <= p_.n_lateral; ++j) {
-        Psi_(k, nr_ + j - 1) = beam_.psi(j, quad_.x[k]);
-        dPsi_(k, nr_ + j - 1) = beam_.dpsi(j, quad_.x[k]);
-      }
-    }
     Omega2_ = Eigen::VectorXd::Zero(nl_);
     for (int j = 1; j <= p_.n_lateral; ++j) Omega2_[nr_ + j - 1] = beam_.omega(j) * beam_.omega(j);
   }
+  // The events, and the largest number of sub-panels a time of [0, t_end] needs (257
+  // samples and the events; set_layout() grows the rows if a time needs more).
+  for (double e : p_.events) {
+    require(std::isfinite(e), "events", e, "must be finite");
+    if (e > 0.0 && (p_.t_end == 0.0 || e <= p_.t_end)) events_.push_back(e);
+  }
+  std::sort(events_.begin(), events_.end());
+  events_.erase(std::unique(events_.begin(), events_.end()), events_.end());
+  nq_ = nq;
+  int most = 0;
+  if (p_.breakpoints_at) {
+    std::vector<double> probe = events_;
+    for (int k = 0; k <= 256; ++k) probe.push_back(p_.t_end * k / 256.0);
+    for (double t : probe) {
+      cuts_.clear();
+      p_.breakpoints_at(t, cuts_);
+      most = std::max(most, static_cast<int>(cuts_.size()));
+    }
+  }
+  cuts_.reserve(static_cast<std::size_t>(most) + 8);
+  split_.reserve(static_cast<std::size_t>(most) + 8);
+  layout_.reserve(quad_.a.size() + 2 * static_cast<std::size_t>(most) + 8);
+  now_.reserve(layout_.capacity());
+  X_.resize(nq);
+  W_.resize(nq);
+  Phi_.resize(nq, na_);
+  dPhi_.resize(nq, N);
+  if (nl_ > 0) {
+    Psi_.resize(nq, nl_);
+    dPsi_.resize(nq, nl_);
+  }
+  X_ = quad_.x;
+  W_ = quad_.w;
+  for (Eigen::Index k = 0; k < nq; ++k) fill_basis_row(k, quad_.x[k]);
   Aint_ = integration_matrix();
 
   auto sized = [](const Eigen::VectorXd& v, Eigen::Index n, const char* name) {
@@ -180,27 +214,19 @@ GalerkinSeries::GalerkinSeries(GalerkinProblem problem, const GalerkinInitial& i
   lateral_active_ = nl_ > 0 && (e0.cwiseAbs().maxCoeff() > 0.0 || e0_t.cwiseAbs().maxCoeff() > 0.0);
   const Eigen::Index nls = lateral_active_ ? nl_ : 0;
 
-  m_q_.resize(nq);
-  wm_.resize(nq);
-  sqrt_wm_.resize(nq);
-  C0_.resize(nq);
-  C1_.resize(nq);
-  Pq_.resize(nq);
   U_.resize(na_);
   rhs_a_.resize(na_);
   qd_.resize(N);
   Ma_.resize(na_, na_);
-  tmp_a_.resize(nq, na_);
   ldlt_a_ = Eigen::LDLT<Eigen::MatrixXd>(na_);
   if (nl_ > 0) {
     rhs_l_.resize(nl_);
     My_.resize(nl_, nl_);
     KG_.resize(nl_, nl_);
-    tmp_l_.resize(nq, nl_);
     ldlt_l_ = Eigen::LDLT<Eigen::MatrixXd>(nl_);
   }
-  panel_C0_.resize(quad_.a.size());
-  panel_C1_.resize(quad_.a.size());
+  // A split panel needs one sub-panel more than the points inside it: at most twice the points.
+  reserve_extra(2 * most);
 
   // Error scales (DormandPrince: an absolute floor of rtol * scale): the static modal
   // amplitude of the largest end force of [0, t_end] (257 samples) for q, times w_1 for q'.
@@ -239,10 +265,108 @@ GalerkinSeries::GalerkinSeries(GalerkinProblem problem, const GalerkinInitial& i
   refresh();
 }
 
+void GalerkinSeries::fill_basis_row(Eigen::Index r, double x) const {
+  // phi_0 = 1/sqrt(m_ref L) is the rigid translation, normalized like the elastic phi_i
+  // (int m_ref phi_i phi_j = delta_ij, AxialModes).
+  const double c0 = 1.0 / std::sqrt(m_ref_ * p_.L);
+  Phi_(r, 0) = c0;
+  for (int i = 1; i <= p_.n_axial; ++i) {
+    Phi_(r, i) = axial_.phi(i, x);
+    dPhi_(r, i - 1) = axial_.dphi(i, x);
+  }
+  if (nl_ > 0) {
+    // Rigid translation 1/sqrt(m_ref L) and rotation x sqrt(12 / (m_ref L^3)), then psi_j.
+    if (nr_ > 0) {
+      const double cr = std::sqrt(12.0 / (m_ref_ * p_.L * p_.L * p_.L));
+      Psi_(r, 0) = c0;
+      dPsi_(r, 0) = 0.0;
+      Psi_(r, 1) = cr * x;
+      dPsi_(r, 1) = cr;
+    }
+    for (int j = 1; j <= p_.n_lateral; ++j) {
+      Psi_(r, nr_ + j - 1) = beam_.psi(j, x);
+      dPsi_(r, nr_ + j - 1) = beam_.dpsi(j, x);
+    }
+  }
+}
+
+void GalerkinSeries::reserve_extra(int panels) const {
+  const Eigen::Index rows = nq_ + static_cast<Eigen::Index>(std::max(panels, 0)) * kRule;
+  if (X_.size() >= rows && m_q_.size() == X_.size()) return;
+  const Eigen::Index old = X_.size();
+  const Eigen::Index n = std::max(rows, old);
+  // The fixed rows are kept; new extra rows start unused (weight 0).
+  X_.conservativeResize(n);
+  W_.conservativeResize(n);
+  Phi_.conservativeResize(n, Eigen::NoChange);
+  dPhi_.conservativeResize(n, Eigen::NoChange);
+  if (nl_ > 0) {
+    Psi_.conservativeResize(n, Eigen::NoChange);
+    dPsi_.conservativeResize(n, Eigen::NoChange);
+  }
+  for (Eigen::Index k = old; k < n; ++k) {
+    X_[k] = 0.0;
+    W_[k] = 0.0;
+    fill_basis_row(k, 0.0);
+  }
+  for (Eigen::VectorXd* v : {&m_q_, &wm_, &sqrt_wm_, &C0_, &C1_, &Pq_}) v->setZero(n);
+  tmp_a_.resize(n, na_);
+  if (nl_ > 0) tmp_l_.resize(n, nl_);
+}
+
+void GalerkinSeries::set_layout(double t) const {
+  if (t == layout_t_) return;
+  layout_t_ = t;
+  cuts_.clear();
+  if (p_.breakpoints_at) p_.breakpoints_at(t, cuts_);
+  std::sort(cuts_.begin(), cuts_.end());
+  for (std::size_t k : split_) {
+    W_.segment(static_cast<Eigen::Index>(k) * kRule, kRule) = quad_.w.segment(static_cast<Eigen::Index>(k) * kRule, kRule);
+  }
+  split_.clear();
+  // Clear the extra rows used before (their weights) and lay the panels out again.
+  if (X_.size() > nq_) W_.segment(nq_, X_.size() - nq_).setZero();
+  layout_.clear();
+  const double tol = 1e-12 * p_.L;
+  const numerics::GaussRule& r = numerics::gauss_legendre(kRule);
+  Eigen::Index extra = nq_;
+  std::size_t c = 0;
+  auto sub_panel = [&](double a, double b) {
+    if (extra + kRule > X_.size()) reserve_extra(static_cast<int>((X_.size() - nq_) / kRule) + 4);  // rare: more cuts than sampled
+    const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
+    for (int j = 0; j < kRule; ++j) {
+      X_[extra + j] = mid + half * r.points[j];
+      W_[extra + j] = half * r.weights[j];
+      fill_basis_row(extra + j, X_[extra + j]);
+    }
+    layout_.push_back({a, b, extra, 0.0, 0.0});
+    extra += kRule;
+  };
+  for (std::size_t k = 0; k < quad_.a.size(); ++k) {
+    const double a = quad_.a[k], b = quad_.b[k];
+    while (c < cuts_.size() && cuts_[c] <= a + tol) ++c;
+    if (c == cuts_.size() || cuts_[c] >= b - tol) {
+      layout_.push_back({a, b, static_cast<Eigen::Index>(k) * kRule, 0.0, 0.0});
+      continue;
+    }
+    // The panel holds a breakpoint of this time: a rule on each smooth piece instead.
+    split_.push_back(k);
+    W_.segment(static_cast<Eigen::Index>(k) * kRule, kRule).setZero();
+    double s0 = a;
+    for (; c < cuts_.size() && cuts_[c] < b - tol; ++c) {
+      if (cuts_[c] - s0 <= tol) continue;
+      sub_panel(s0, cuts_[c]);
+      s0 = cuts_[c];
+    }
+    sub_panel(s0, b);
+  }
+}
+
 double GalerkinSeries::sample_mass(double t) const {
-  const Eigen::Index nq = quad_.x.size();
-  for (Eigen::Index k = 0; k < nq; ++k) m_q_[k] = p_.mass(quad_.x[k], t);
-  wm_ = quad_.w.cwiseProduct(m_q_);
+  set_layout(t);
+  const Eigen::Index n = X_.size();
+  for (Eigen::Index k = 0; k < n; ++k) m_q_[k] = W_[k] != 0.0 ? p_.mass(X_[k], t) : 0.0;
+  wm_ = W_.cwiseProduct(m_q_);
   const double M = wm_.sum();
   if (!(M > 0.0) || !std::isfinite(M)) {
     throw std::domain_error("GalerkinSeries: the mass M = " + numerics::number_text(M) + " at t = " +
@@ -273,22 +397,26 @@ void GalerkinSeries::lateral_mass_matrix() const {
 }
 
 void GalerkinSeries::cumulative() const {
-  // Panel by panel: the start value plus the integration matrix applied to the panel's
-  // samples (exact for polynomials of degree < 12 on the panel).
+  // Panel by panel in x: the start value plus the integration matrix applied to the panel's
+  // samples (exact for polynomials of degree < 12 on the panel). Rows outside the layout
+  // (split panels' own, unused extra rows) keep zero.
+  C0_.setZero();
+  C1_.setZero();
   double c0 = 0.0, c1 = 0.0;
-  for (std::size_t p = 0; p < quad_.a.size(); ++p) {
-    panel_C0_[p] = c0;
-    panel_C1_[p] = c1;
-    const Eigen::Index f = static_cast<Eigen::Index>(p) * kRule;
-    const double half = 0.5 * (quad_.b[p] - quad_.a[p]);
-    const auto m = m_q_.segment(f, kRule);
-    const Eigen::VectorXd xm = quad_.x.segment(f, kRule).cwiseProduct(m);
-    C0_.segment(f, kRule).noalias() = half * (Aint_ * m);
-    C1_.segment(f, kRule).noalias() = half * (Aint_ * xm);
-    C0_.segment(f, kRule).array() += c0;
-    C1_.segment(f, kRule).array() += c1;
-    c0 += wm_.segment(f, kRule).sum();
-    c1 += quad_.w.segment(f, kRule).dot(xm);
+  Eigen::Matrix<double, kRule, 1> xm;
+  for (Panel& p : layout_) {
+    p.c0 = c0;
+    p.c1 = c1;
+    const Eigen::Index f = p.row;
+    const double half = 0.5 * (p.b - p.a);
+    const auto m = m_q_.segment<kRule>(f);
+    xm = X_.segment<kRule>(f).cwiseProduct(m);
+    C0_.segment<kRule>(f).noalias() = half * (Aint_ * m);
+    C1_.segment<kRule>(f).noalias() = half * (Aint_ * xm);
+    C0_.segment<kRule>(f).array() += c0;
+    C1_.segment<kRule>(f).array() += c1;
+    c0 += wm_.segment<kRule>(f).sum();
+    c1 += W_.segment<kRule>(f).dot(xm);
   }
 }
 
@@ -313,7 +441,7 @@ void GalerkinSeries::rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dy
     Pq_ *= p_.EA;
     Pq_.array() += ends.nozzle + a_rel * C0_.array();
     lateral_mass_matrix();
-    tmp_l_.noalias() = quad_.w.cwiseProduct(Pq_).asDiagonal() * dPsi_;
+    tmp_l_.noalias() = W_.cwiseProduct(Pq_).asDiagonal() * dPsi_;
     KG_.noalias() = dPsi_.transpose() * tmp_l_;
     const auto eta = y.segment(o, nl_);
     rhs_l_.noalias() = -(KG_ * eta);
@@ -334,6 +462,13 @@ void GalerkinSeries::advance_to(double t) {
     throw std::domain_error("GalerkinSeries: t = " + numerics::number_text(t) + " is after t_end = " +
                             numerics::number_text(p_.t_end));
   }
+  // Stop at every event on the way and restart there: a step straddling a kink of M(t) or
+  // U(t) in t loses the pair's order, and the controller would only cut it down blindly.
+  auto e = std::upper_bound(events_.begin(), events_.end(), dp_->time());
+  for (; e != events_.end() && *e <= t; ++e) {
+    dp_->advance_to(*e);
+    dp_->restart();
+  }
   dp_->advance_to(t);
   refresh();
 }
@@ -342,11 +477,12 @@ void GalerkinSeries::refresh() {
   const double t = dp_->time();
   const Eigen::VectorXd& y = dp_->state();
   mass_total_ = sample_mass(t);
-  first_moment_ = wm_.dot(quad_.x);
+  first_moment_ = wm_.dot(X_);
   ends_ = p_.ends(t);
   a_rel_ = ends_.thrust() / mass_total_;
   axial_matrices(ends_, a_rel_);
   cumulative();
+  now_ = layout_;
   const auto q = y.segment(0, na_);
   const auto q_t = y.segment(na_, na_);
   qd_now_.resize(p_.n_axial);
@@ -355,8 +491,8 @@ void GalerkinSeries::refresh() {
   const Eigen::VectorXd mphi = Phi_.transpose() * wm_;
   // Mean axes: u_el = u_s + sum phi_i q_d,i - (1/M) int m (u_s + sum phi_i q_d,i).
   double mus = 0.0;
-  for (Eigen::Index k = 0; k < quad_.x.size(); ++k) {
-    const double x = quad_.x[k];
+  for (Eigen::Index k = 0; k < X_.size(); ++k) {
+    const double x = X_[k];
     const double us = (ends_.nozzle * (x + 0.5 * p_.L) + a_rel_ * (x * C0_[k] - C1_[k])) / p_.EA;
     mus += wm_[k] * us;
   }
@@ -372,8 +508,8 @@ void GalerkinSeries::refresh() {
     // The rigid part a + b x of y in the m-weighted inner product: int m (y - a - b x) =
     // int m x (y - a - b x) = 0.
     const Eigen::VectorXd yq = Psi_ * eta_now_;
-    const double J = wm_.dot(quad_.x.cwiseProduct(quad_.x));
-    const double my = wm_.dot(yq), mxy = wm_.dot(quad_.x.cwiseProduct(yq));
+    const double J = wm_.dot(X_.cwiseProduct(X_));
+    const double my = wm_.dot(yq), mxy = wm_.dot(X_.cwiseProduct(yq));
     const double det = mass_total_ * J - first_moment_ * first_moment_;
     y_rigid_a_ = (J * my - first_moment_ * mxy) / det;
     y_rigid_b_ = (mass_total_ * mxy - first_moment_ * my) / det;
@@ -381,12 +517,13 @@ void GalerkinSeries::refresh() {
 }
 
 std::pair<double, double> GalerkinSeries::moments_to(double x) const {
+  // The panels of time() end at every breakpoint of that time, so m is smooth on [a, x].
   const double t = dp_->time();
-  const auto it = std::upper_bound(quad_.a.begin(), quad_.a.end(), x);
-  const std::size_t p = it == quad_.a.begin() ? 0 : static_cast<std::size_t>(it - quad_.a.begin()) - 1;
-  const double a = quad_.a[p];
-  const double b = std::min(std::max(x, a), quad_.b[p]);
-  double c0 = panel_C0_[p], c1 = panel_C1_[p];
+  const auto it = std::upper_bound(now_.begin(), now_.end(), x, [](double v, const Panel& p) { return v < p.a; });
+  const Panel& p = it == now_.begin() ? now_.front() : *(it - 1);
+  const double a = p.a;
+  const double b = std::min(std::max(x, a), p.b);
+  double c0 = p.c0, c1 = p.c1;
   if (b > a) {
     const numerics::GaussRule& r = numerics::gauss_legendre(kRule);
     const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
@@ -451,14 +588,17 @@ double GalerkinSeries::Xdot() const {
 double GalerkinSeries::Xddot() const { return a_rel_ - g_; }
 
 double GalerkinSeries::static_elongation(double t) const {
-  double M = 0.0, S = 0.0;
-  for (Eigen::Index k = 0; k < quad_.x.size(); ++k) {
-    const double dm = quad_.w[k] * p_.mass(quad_.x[k], t);
-    M += dm;
-    S += dm * quad_.x[k];
-  }
+  const double M = sample_mass(t);
+  const double S = wm_.dot(X_);
   const numerics::EndForces e = p_.ends(t);
   return (e.nozzle * p_.L + e.thrust() / M * (0.5 * p_.L * M - S)) / p_.EA;
+}
+
+double GalerkinSeries::static_force(double x, double t) const {
+  const double M = sample_mass(t);
+  const numerics::EndForces e = p_.ends(t);
+  const double xc = std::clamp(x, -0.5 * p_.L, 0.5 * p_.L);
+  return e.nozzle + e.thrust() / M * integrate(p_, quad_, t, [](double) { return 1.0; }, xc);
 }
 
 Eigen::MatrixXd GalerkinSeries::axial_mass(double t) const {
@@ -466,6 +606,13 @@ Eigen::MatrixXd GalerkinSeries::axial_mass(double t) const {
   axial_matrices(p_.ends(t), 0.0);
   // The evaluators of the current time read none of the scratch overwritten here.
   return Ma_.selfadjointView<Eigen::Lower>();
+}
+
+Eigen::VectorXd GalerkinSeries::axial_load(double t) const {
+  const double M = sample_mass(t);
+  const numerics::EndForces e = p_.ends(t);
+  axial_matrices(e, e.thrust() / M);
+  return U_;
 }
 
 Eigen::MatrixXd GalerkinSeries::lateral_mass(double t) const {

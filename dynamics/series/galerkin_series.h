@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -28,6 +29,17 @@ struct GalerkinProblem {
   /// junctions): the quadrature panels end there, so the modal integrals stay exact to the
   /// rule's degree on each smooth piece.
   std::vector<double> breakpoints;
+  /// Body coordinates inside (-L/2, L/2) where m(., t) is not smooth at time t, moving ones
+  /// included (a burning front, a point burning out, a port face or wall crossing); `out`
+  /// arrives empty. Empty function: none besides `breakpoints`. At every evaluation time the
+  /// panel holding such a point is replaced by a Gauss rule on each side of it, so that the
+  /// modal integrals stay exact to the rule's degree and continuous in t (docs/moving_mass.md
+  /// Sec. 6). Points on a fixed panel end change nothing.
+  std::function<void(double t, std::vector<double>& out)> breakpoints_at;
+  /// Times in (0, t_end] where m(x, t) or the end forces are not smooth in t (burnout
+  /// instants, the rows of an interpolated burn or pressure): advance_to() stops the
+  /// Dormand-Prince march there and restarts it, so that no step straddles a kink.
+  std::vector<double> events;
   /// F_f(t) (+x at +L/2) and F_a(t) (-x at -L/2); the lateral gimbal force must be zero.
   std::function<numerics::EndForces(double t)> ends;
   double gravity_axial = 0.0;  ///< g sin(theta) in the rigid flight (5.8); the elastic loads do not see it (5.9)
@@ -98,6 +110,12 @@ class GalerkinSeries {
 
   /// The modal mass matrices at time t (tests and diagnostics).
   Eigen::MatrixXd axial_mass(double t) const;
+  /// The axial modal load U(t) (the rigid entry U_0 = 0), tests and diagnostics.
+  Eigen::VectorXd axial_load(double t) const;
+  /// The quasi-static axial force P_s(x, t) = F_a + (T/M) int_{-L/2}^x m (docs/series.md Sec. 11).
+  double static_force(double x, double t) const;
+  /// The events the march stops at (sorted, inside (0, t_end]).
+  const std::vector<double>& events() const { return events_; }
   /// M_y(t), rigid modes first when included.
   Eigen::MatrixXd lateral_mass(double t) const;
   /// The axial and lateral coordinates at the current time (Galerkin basis).
@@ -123,15 +141,32 @@ class GalerkinSeries {
     std::vector<double> a, b;  // panel ends
     Eigen::VectorXd x, w;      // nodes and weights, panel by panel
   };
+  /// A panel of the rule at one time: its ends, the first of its kRule rows in the node
+  /// arrays, and the moments int m, int x m from -L/2 to its start.
+  struct Panel {
+    double a, b;
+    Eigen::Index row;
+    double c0, c1;
+  };
   static Quadrature make_quadrature(const GalerkinProblem& p);
+  // int_{-L/2}^{L/2} m(x, t) f(x) dx on the fixed panels split at breakpoints_at(t) (the
+  // slow path of construction and diagnostics: m and f evaluated at every node).
+  template <class F>
+  static double integrate(const GalerkinProblem& p, const Quadrature& quad, double t, F&& f, double upto);
   static double mean_mass(const GalerkinProblem& p, const Quadrature& quad);
+  // The rule at time t (layout_): the fixed panels, those holding a breakpoint of
+  // breakpoints_at(t) replaced by sub-panels in the extra rows (their own rows weighted 0).
+  void set_layout(double t) const;
+  // Basis values and slopes at row r from x.
+  void fill_basis_row(Eigen::Index r, double x) const;
+  void reserve_extra(int panels) const;
   // m at the nodes at time t into m_q_ and w m into wm_; returns M(t).
   double sample_mass(double t) const;
   // M_a(t) from wm_ (lower triangle) and U(t) from wm_ and the end forces.
   void axial_matrices(const numerics::EndForces& ends, double a_rel) const;
   void lateral_mass_matrix() const;
   void rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dy) const;
-  // int m and int x m from -L/2 to every node, from m_q_.
+  // int m and int x m from -L/2 to every node and panel start of layout_, from m_q_.
   void cumulative() const;
   // int_{-L/2}^x m and int_{-L/2}^x s m(s) ds at the current time.
   std::pair<double, double> moments_to(double x) const;
@@ -148,8 +183,18 @@ class GalerkinSeries {
   bool lateral_active_ = false;
   double g_ = 0.0;
 
-  Eigen::MatrixXd Phi_, dPhi_;   // phi_j(x_q), j = 0..N; phi_j'(x_q), j = 1..N
-  Eigen::MatrixXd Psi_, dPsi_;   // lateral basis values and slopes at the nodes
+  // Node arrays: the fixed panels' rows, then extra rows for the sub-panels of split panels.
+  // Mutable: set_layout() refills the weights and the extra rows at each evaluation time.
+  mutable Eigen::VectorXd X_, W_;          // nodes and weights at the layout's time
+  mutable Eigen::MatrixXd Phi_, dPhi_;     // phi_j(x_q), j = 0..N; phi_j'(x_q), j = 1..N
+  mutable Eigen::MatrixXd Psi_, dPsi_;     // lateral basis values and slopes at the nodes
+  Eigen::Index nq_ = 0;                    // rows of the fixed panels
+  mutable std::vector<Panel> layout_;      // the panels at layout_t_, in x order
+  mutable std::vector<Panel> now_;         // the panels at time() (moments_to)
+  mutable double layout_t_ = std::numeric_limits<double>::quiet_NaN();
+  mutable std::vector<double> cuts_;       // scratch of breakpoints_at
+  mutable std::vector<std::size_t> split_; // fixed panels split at layout_t_
+  std::vector<double> events_;
   Eigen::MatrixXd Aint_;         // integration matrix of the 12-point rule on [-1, 1]
   Eigen::VectorXd w2_, Omega2_;  // diagonals of K_a and K_EI
   Eigen::VectorXd phi_fwd_, phi_aft_;
@@ -166,7 +211,6 @@ class GalerkinSeries {
   double mass_total_ = 0.0, first_moment_ = 0.0, a_rel_ = 0.0;
   double u_mean_ = 0.0, frame_mean_u_ = 0.0, frame_mean_v_ = 0.0;
   double y_rigid_a_ = 0.0, y_rigid_b_ = 0.0;  // the lateral rigid part a + b x removed
-  mutable std::vector<double> panel_C0_, panel_C1_;  // cumulative moments at panel starts
   Eigen::VectorXd qd_now_, eta_now_;
 };
 

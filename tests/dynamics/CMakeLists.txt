@@ -22,3 +22,12 @@ vmbeam_add_test(dynamics_fe_galerkin_tests LABEL verification
 vmbeam_add_test(dynamics_solver_backend_tests LABEL verification
   SOURCES test_solver_backends.cpp
   LIBS vmbeam_dynamics)
+
+# The Galerkin series with moving breakpoints against hand integration, and the FE against it
+# on an end-burner, a tapered grain burning out point by point and the port grain (docs/moving_mass.md Sec. 6).
+vmbeam_add_test(dynamics_galerkin_moving_front_tests LABEL verification
+  SOURCES test_galerkin_moving_front.cpp
+  LIBS vmbeam_app)
+vmbeam_add_test(dynamics_fe_galerkin_moving_tests LABEL verification
+  SOURCES test_fe_galerkin_moving.cpp
+  LIBS vmbeam_app)
