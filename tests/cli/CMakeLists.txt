@@ -31,3 +31,8 @@ add_dependencies(test_cli_end_burner_order vmbeam)
 vmbeam_add_test(test_accuracy_paper_fast LABEL validation SOURCES test_accuracy_paper_fast.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_accuracy_paper_fast PRIVATE VMBEAM_EXE="$<TARGET_FILE:vmbeam>")
 add_dependencies(test_accuracy_paper_fast vmbeam)
+
+# series and compare on moving breakpoints and the port grain (docs/moving_mass.md Sec. 6).
+vmbeam_add_test(test_cli_series_moving LABEL cli SOURCES test_cli_series_moving.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli_series_moving PRIVATE VMBEAM_EXE="$<TARGET_FILE:vmbeam>")
+add_dependencies(test_cli_series_moving vmbeam)
