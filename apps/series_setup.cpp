@@ -382,7 +382,7 @@ nlohmann::json SeriesRun::summary() const {
     const series::AdaptiveStats& st = galerkin_->stats();
     j["form"] = "galerkin";
     j["tolerance"] = kGalerkinTolerance;
-    j["integration"] = {{"steps", st.steps}, {"rejected", st.rejected}, {"evaluations", st.evaluations}};
+    j["integration"] = {{"steps", st.steps}, {"rejected", st.rejected}, {"evaluations", st.evaluations}, {"restarts", st.restarts}};
   } else {
     j["form"] = deck_.series.form;
   }

@@ -101,7 +101,7 @@ TEST(CliSeriesMoving, EndBurnerCompare) {
 }
 
 // A tapered grain burning out point by point inside the run (1 ms aft, 2 ms forward): series
-// exits 0 and its mass at 3 ms is the case's alone, 0.1 (1e-12 relative), and at 1.5 ms the
+// exits 0, restarts at the two burnout times, and its mass at 3 ms is the case's alone, 0.1 (1e-12 relative), and at 1.5 ms the
 // hand value 0.1 + L int_{1/2}^1 (0.014 - 0.008 s)(1 - 1.5e-3 / (1e-3 (1 + s))) ds.
 TEST(CliSeriesMoving, TaperedBetweenItsBurnoutTimes) {
   const std::string dir = out_dir("tapered_sweep");
@@ -109,6 +109,8 @@ TEST(CliSeriesMoving, TaperedBetweenItsBurnoutTimes) {
                             " --set grain.burnout_time_aft=0.001 --set grain.burnout_time_fwd=0.002"
                             " --set solver.t_end=0.003 --set solver.dt=5e-6 --json");
   ASSERT_EQ(r.status, 0) << r.err;
+  // The two burnout times are the series' events: it stops and restarts at each.
+  EXPECT_EQ(nlohmann::json::parse(r.out)["integration"]["restarts"].get<long>(), 2);
   const auto t = column(dir + "/history.csv", "t");
   const auto M = column(dir + "/history.csv", "mass_total");
   ASSERT_EQ(t.size(), 601u);
@@ -123,12 +125,13 @@ TEST(CliSeriesMoving, TaperedBetweenItsBurnoutTimes) {
   fs::remove_all(dir);
 }
 
-// compare on the port grain (equilibrium pressure, its m(x, t) from the radial burn) to 2 ms:
-// exit 0, both histories complete, the same chamber pressure and thrust in both (one flow model),
+// compare on the port grain (equilibrium pressure, its m(x, t) from the radial burn) with both
+// end faces burning (breakpoints moving from t = 0) to 2 ms: exit 0, both histories complete, the same chamber pressure and thrust in both (one flow model),
 // the elongations within 5 % of the amplitude (measured 3.5 % over 10 ms).
 TEST(CliSeriesMoving, PortGrainCompare) {
   const std::string dir = out_dir("port");
-  const auto r = run_vmbeam("compare meshes/port_grain.toml -o " + dir + " --set solver.t_end=0.002 --json");
+  const auto r = run_vmbeam("compare meshes/port_grain.toml -o " + dir +
+                            " --set 'grain.burn_ends=\"both\"' --set solver.t_end=0.002 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["series_solution"], "galerkin");

@@ -42,9 +42,14 @@ Case tapered_sweep() {
 }
 // The port deck with 10 stations, the same for every mesh of 10 n elements (the stations are
 // on element nodes), so that FE and series see one grain; m(x, 0) = m_c + rho pi (R^2 - r_p^2).
+// The aft face burns, so it is a breakpoint moving from t = 0, and the run of 5 ms holds a row
+// of the burn (every 4.1 ms: the radii's second derivatives and the equilibrium pressure's
+// slope jump there), an event of the series. k_N = 0: the nozzle's area jumps from pi r_p^2 to
+// pi R^2 as the face leaves the aft end, a step in F_a at t = 0+ whose wave fronts would set
+// the orders (1 and below, measured), not the methods.
 Case port() {
-  return {"meshes/port_grain.toml", {"grain.stations=10"}, 0.002 + 1.632e-4 * std::numbers::pi * (25.0 - 6.25), 0.0,
-          0.002};
+  return {"meshes/port_grain.toml", {"grain.stations=10", "grain.burn_ends=\"aft\"", "flow.nozzle_coefficient=0"},
+          0.002 + 1.632e-4 * std::numbers::pi * (25.0 - 6.25), 0.0, 0.005};
 }
 
 app::Deck load(const Case& c, int elements) {
@@ -216,22 +221,24 @@ TEST(FeAgainstGalerkinTaperedSweep, ObservedOrderInMesh) {
   }
 }
 
-// The port grain (meshes/port_grain.toml, equilibrium pressure, 10 stations): both methods take
-// the grain's own m(x, t) and the pressure and flow areas of its burn; the series stops at the
-// burn's rows. m is smooth between stations, so 32 modes are within 2e-11 in of 96. Orders in
-// mesh within [1.9, 2.1] (measured 2.0006, 2.0006, 2.0017; 5.1e-6 in at 80 elements).
+// The port grain (meshes/port_grain.toml, equilibrium pressure, 10 stations, the aft face
+// burning): both methods take the grain's own m(x, t) and the pressure and flow areas of its
+// burn; the series splits its panels at the face and stops at the burn's row. The reference,
+// 32 modes at rtol 1e-11, is within 2.1e-9 in of 64 modes. Orders in mesh within [1.9, 2.1]
+// (measured 1.98, 2.00, 2.00; 1.2e-5 in at 80 elements) and in step within [1.85, 2.15]
+// (measured 1.96, 2.00, 2.02).
 TEST(FeAgainstGalerkinPort, ObservedOrderInMeshAndStep) {
   const auto ref = galerkin_elongation(port(), 32, 1e-11);
   std::vector<double> err;
   for (int n : {10, 20, 40, 80}) err.push_back(max_difference(fe_elongation(port(), n, 2.5e-7), ref));
-  EXPECT_LT(err.back(), 8e-6);
+  EXPECT_LT(err.back(), 2e-5);
   for (double o : orders(err)) {
     std::printf("port mesh order %.4f\n", o);
     EXPECT_GT(o, 1.9);
     EXPECT_LT(o, 2.1);
   }
-  // Step: 2e-5 to 2.5e-6 s on 1600 elements (spatial error about 1.3e-8 in, 2 % of the
-  // smallest time error): orders in [1.85, 2.15].
+  // Step: 2e-5 to 2.5e-6 s on 1600 elements (spatial error about 3e-8 in by the mesh law, 3 %
+  // of the smallest time error).
   err.clear();
   for (double dt : {2e-5, 1e-5, 5e-6, 2.5e-6}) err.push_back(max_difference(fe_elongation(port(), 1600, dt), ref));
   for (double o : orders(err)) {
