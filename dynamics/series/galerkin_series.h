@@ -71,7 +71,10 @@ struct GalerkinInitial {
 /// (int m u'' = 0). Output fields are elastic (mean axes, int m u = 0, int m y =
 /// int m x y = 0); u and P are the closed-form quasi-static part plus the modal remainder
 /// q_i - U_i / w_i^2 (the mode-acceleration form of docs/series.md Sec. 3). Integrated by
-/// DormandPrince to the problem's rtol; advance_to() marches forward only.
+/// DormandPrince to the problem's rtol, stopping and restarting at the problem's events;
+/// advance_to() marches forward only. Breakpoints that move split the quadrature panels at
+/// each evaluation time (docs/moving_mass.md Sec. 6): no term from dm/dt enters, since the
+/// burned mass leaves with the case's velocity (4.2) and the inertia is m u''.
 class GalerkinSeries {
  public:
   explicit GalerkinSeries(GalerkinProblem problem, const GalerkinInitial& initial = {});

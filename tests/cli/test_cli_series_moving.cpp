@@ -149,7 +149,9 @@ TEST(CliSeriesMoving, PortGrainCompare) {
   fs::remove_all(dir);
 }
 
-// Bad input on these decks is still exit 2 naming the key, with no output folder.
+// Bad input on these decks is still exit 2 naming the key, with no output folder: the series'
+// own key, and an element-model key that compare checks after setting the series up (before
+// the change the series refused the deck first, naming grain.kind).
 TEST(CliSeriesMoving, BadInputStillNamesTheKey) {
   const std::string dir = out_dir("bad");
   auto r = run_vmbeam("series meshes/end_burner.toml -o " + dir + " --set series.terms=500");
@@ -159,5 +161,10 @@ TEST(CliSeriesMoving, BadInputStillNamesTheKey) {
   r = run_vmbeam("compare meshes/port_grain.toml -o " + dir + " --set 'series.form=\"asymptotic\"'");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("series.form"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir));
+  r = run_vmbeam("compare meshes/end_burner.toml -o " + dir +
+                 " --set 'solver.method=\"central-difference\"' --set solver.dt=1e-4");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("solver.dt"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir));
 }
