@@ -41,3 +41,12 @@ vmbeam_add_test(dynamics_flow_terms_allocation_tests LABEL unit
   SOURCES test_flow_terms_no_allocation.cpp ${PROJECT_SOURCE_DIR}/tests/support/counting_malloc.cpp
   LIBS vmbeam_dynamics)
 set_target_properties(dynamics_flow_terms_allocation_tests PROPERTIES ENABLE_EXPORTS ON)
+
+# The Galerkin series with moving breakpoints against hand integration, and the FE against it
+# on an end-burner, a tapered grain burning out point by point and the port grain (docs/moving_mass.md Sec. 6).
+vmbeam_add_test(dynamics_galerkin_moving_front_tests LABEL verification
+  SOURCES test_galerkin_moving_front.cpp
+  LIBS vmbeam_app)
+vmbeam_add_test(dynamics_fe_galerkin_moving_tests LABEL verification
+  SOURCES test_fe_galerkin_moving.cpp
+  LIBS vmbeam_app)
