@@ -5,6 +5,25 @@
 
 namespace vmbeam::dyn {
 
+namespace {
+
+// out = M R over the compressed arrays (R has one or two columns; Eigen's general
+// sparse-dense product costs several times more at this size).
+void sparse_times(const SparseMatrix& M, const Eigen::MatrixXd& R, Eigen::MatrixXd& out) {
+  out.setZero();
+  const int* outer = M.outerIndexPtr();
+  const int* inner = M.innerIndexPtr();
+  const double* val = M.valuePtr();
+  const Eigen::Index nc = R.cols();
+  for (Eigen::Index j = 0; j < M.cols(); ++j) {
+    for (int k = outer[j]; k < outer[j + 1]; ++k) {
+      for (Eigen::Index c = 0; c < nc; ++c) out(inner[k], c) += val[k] * R(j, c);
+    }
+  }
+}
+
+}  // namespace
+
 FieldSystem::FieldSystem(const fem::Body& body, fem::Field field, fem::MassScheme scheme,
                          int quadrature_points, bool mass_rate_term)
     : sm_(body, field, scheme, quadrature_points),
@@ -24,6 +43,18 @@ FieldSystem::FieldSystem(const fem::Body& body, fem::Field field, fem::MassSchem
   const int nq = sm_.quadrature_points();
   m0_q_.resize(xq.size());
   for (std::size_t i = 0; i < xq.size(); ++i) m0_q_[i] = body.line_mass(static_cast<int>(i) / nq, xq[i], 0.0);
+  if (sm_.mass_is_separable()) {
+    // M(t) = M_0 + sum_k a_k(t) M_k, so M R and R^T M R combine the same way (term -1 is M_0).
+    SparseMatrix A = sm_.assembler().zero_matrix();
+    const Eigen::MatrixXd& R = rigid_.vectors;
+    for (int k = -1; k < sm_.mass_term_count(); ++k) {
+      sm_.mass_term(k, A);
+      Eigen::MatrixXd AR(size(), R.cols());
+      sparse_times(A, R, AR);
+      term_G_.push_back(R.transpose() * AR);
+      term_MR_.push_back(std::move(AR));
+    }
+  }
 }
 
 void FieldSystem::update_mass(double t) {
@@ -38,19 +69,18 @@ void FieldSystem::update_mass(double t) {
 
 void FieldSystem::ensure_projection() const {
   if (projection_current_) return;
-  // M R column by column over the compressed arrays (R has one or two columns; Eigen's
-  // general sparse-dense product costs several times more at this size).
-  MR_.setZero();
-  const int* outer = M_.outerIndexPtr();
-  const int* inner = M_.innerIndexPtr();
-  const double* val = M_.valuePtr();
-  const Eigen::Index nc = rigid_.vectors.cols();
-  for (Eigen::Index j = 0; j < M_.cols(); ++j) {
-    for (int k = outer[j]; k < outer[j + 1]; ++k) {
-      for (Eigen::Index c = 0; c < nc; ++c) MR_(inner[k], c) += val[k] * rigid_.vectors(j, c);
+  if (!term_MR_.empty()) {
+    const std::span<const double> a = sm_.mass_coefficients();
+    MR_ = term_MR_[0];
+    G_ = term_G_[0];
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      MR_.noalias() += a[k] * term_MR_[k + 1];
+      G_.noalias() += a[k] * term_G_[k + 1];
     }
+  } else {
+    sparse_times(M_, rigid_.vectors, MR_);
+    G_.noalias() = rigid_.vectors.transpose() * MR_;
   }
-  G_.noalias() = rigid_.vectors.transpose() * MR_;
   G_ldlt_.compute(G_);
   projection_current_ = true;
 }

@@ -68,6 +68,10 @@ class FieldSystem : public SecondOrderSystem {
 
   bool mass_rate_term_;
   mutable bool projection_current_ = false;
+  // With a separable mass (fem::StructuralMatrices::mass_is_separable) M R and R^T M R are
+  // the same combination of the terms' products, precomputed once: M_0 R, M_k R and their
+  // R^T products.
+  std::vector<Eigen::MatrixXd> term_MR_, term_G_;
   mutable Eigen::MatrixXd MR_;  // M R
   mutable Eigen::MatrixXd G_;   // R^T M R
   mutable Eigen::LDLT<Eigen::MatrixXd> G_ldlt_;

@@ -71,10 +71,7 @@ void LateralSystem::update(double t) {
   if (model_.dynamic && !pipe_flow_) {
     sm_.add_geometric_per_element(P_e_, K_);  // K = K_EI + K_G in one pass
   } else {
-    sm_.fill_geometric(P_q_, KG_);
-    const double* kg = KG_.valuePtr();
-    double* k = K_.valuePtr();
-    for (Eigen::Index i = 0; i < K_.nonZeros(); ++i) k[i] += kg[i];
+    sm_.add_geometric(P_q_, K_);  // the same from P at the Gauss points, one pass
   }
 
   f_ext_[0] = load.ends.lateral;  // y at the nozzle end (node 0, dof 0)

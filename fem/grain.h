@@ -30,6 +30,19 @@ class Grain {
   /// True when m_prop does not depend on x (the paper's uniform burn, 4.2): the mass
   /// matrices are then a constant matrix scaled in time, refilled without quadrature.
   virtual bool uniform_in_x() const { return false; }
+  /// True when m_prop(x, t) = mass_profile(x) * time_factor(t) for every x and t, with no
+  /// breakpoints and no concentrated rates: M(t) is then a constant case part plus
+  /// time_factor(t) times one constant matrix of the profile (and dM/dt time_factor_rate(t)
+  /// times that matrix), refilled by one combination of precomputed values. A grain uniform
+  /// in x is separable with the profile 1.
+  virtual bool separable_in_time() const { return uniform_in_x(); }
+  /// The x-profile p(x) of a separable grain (1 for a grain uniform in x).
+  virtual double mass_profile(double /*x*/) const { return 1.0; }
+  /// The time factor s(t) of a separable grain, m_prop = p(x) s(t) (m_prop itself for a
+  /// grain uniform in x).
+  virtual double time_factor(double t) const { return mass(0.0, t); }
+  /// Its time derivative ds/dt (the rate itself for a grain uniform in x).
+  virtual double time_factor_rate(double t) const { return rate(0.0, t); }
   /// The first body coordinate after x (strictly) where m_prop(., t) or its rate is not
   /// smooth (a jump at a burning front, a kink at a table's x entry), +infinity if none.
   /// Integrals over x are split there, so that a Gauss rule on each piece integrates a

@@ -68,22 +68,74 @@ void StructuralMatrices::precompute_fast_paths() {
         for (int a = 0; a < nd; ++a) unit_geometric_[(static_cast<std::size_t>(e) * nd + b) * nd + a] = g(a, b);
     }
   }
-  uniform_mass_ = true;
+  // The separable refill (class comment): the scheme's element mass of m_case + s(t) p(x)
+  // is M(m_case) + s(t) M(p) when the scheme is linear in m (consistent, blended), and for
+  // any scheme (all are homogeneous of degree one in m) when m is s(t) p(x) alone or
+  // uniform in the segment.
+  const bool linear_scheme = scheme_ == MassScheme::consistent || scheme_ == MassScheme::blended;
+  separable_mass_ = true;
   for (int k = 0; k < body_.segment_count(); ++k) {
-    for (int e = 0; e < mesh.element_count(); ++e)
-      if (mesh.elements[e].segment == k && !body_.element_grain(e).uniform_in_x()) uniform_mass_ = false;
+    const Grain& g = body_.segment_grain(k);
+    if (g.uniform_in_x()) continue;
+    if (!g.separable_in_time() || g.point_rate_count() > 0 ||
+        !(linear_scheme || body_.section(k).case_mass == 0.0))
+      separable_mass_ = false;
   }
-  if (!uniform_mass_) return;
+  if (!separable_mass_) return;
   SparseMatrix M = assembler_.zero_matrix();
   add_point_masses(M);
-  point_mass_values_.assign(M.valuePtr(), M.valuePtr() + M.nonZeros());
-  unit_mass_by_segment_.assign(body_.segment_count(), {});
+  for (int k = 0; k < body_.segment_count(); ++k) {
+    const double m_case = body_.section(k).case_mass;
+    if (body_.segment_grain(k).uniform_in_x() || m_case == 0.0) continue;
+    SparseMatrix C = assembler_.zero_matrix();
+    fill_line_mass(0.0, [&](int e, double) { return mesh.elements[e].segment == k ? m_case : 0.0; }, false, false, C);
+    for (Eigen::Index i = 0; i < M.nonZeros(); ++i) M.valuePtr()[i] += C.valuePtr()[i];
+  }
+  mass_constant_.assign(M.valuePtr(), M.valuePtr() + M.nonZeros());
+  constant_is_zero_ = std::all_of(mass_constant_.begin(), mass_constant_.end(), [](double v) { return v == 0.0; });
   SparseMatrix U = assembler_.zero_matrix();
   for (int k = 0; k < body_.segment_count(); ++k) {
+    const Grain& g = body_.segment_grain(k);
+    MassTerm term;
+    term.segment = k;
+    term.uniform = g.uniform_in_x();
     Assembler::clear(U);
-    fill_line_mass(0.0, [&](int e, double) { return mesh.elements[e].segment == k ? 1.0 : 0.0; }, false, false, U);
-    for (Eigen::Index i = 0; i < U.nonZeros(); ++i)
-      if (U.valuePtr()[i] != 0.0) unit_mass_by_segment_[k].push_back({static_cast<int>(i), U.valuePtr()[i]});
+    if (term.uniform)
+      fill_line_mass(0.0, [&](int e, double) { return mesh.elements[e].segment == k ? 1.0 : 0.0; }, false, false, U);
+    else
+      fill_line_mass(0.0, [&](int e, double x) { return mesh.elements[e].segment == k ? g.mass_profile(x) : 0.0; },
+                     false, false, U);
+    const double* u = U.valuePtr();
+    const int nnz = static_cast<int>(U.nonZeros());
+    int lo = 0, hi = nnz;
+    while (lo < nnz && u[lo] == 0.0) ++lo;
+    while (hi > lo && u[hi - 1] == 0.0) --hi;
+    term.lo = lo;
+    term.values.assign(u + lo, u + hi);
+    mass_terms_.push_back(std::move(term));
+  }
+  mass_coef_.assign(mass_terms_.size(), 0.0);
+  rate_coef_.assign(mass_terms_.size(), 0.0);
+}
+
+void StructuralMatrices::mass_term(int k, SparseMatrix& A) const {
+  if (!separable_mass_ || k < -1 || k >= mass_term_count())
+    throw std::invalid_argument("mass_term: no such term of a separable mass");
+  if (k < 0) {
+    std::copy(mass_constant_.begin(), mass_constant_.end(), A.valuePtr());
+    return;
+  }
+  Assembler::clear(A);
+  const MassTerm& term = mass_terms_[k];
+  std::copy(term.values.begin(), term.values.end(), A.valuePtr() + term.lo);
+}
+
+void StructuralMatrices::add_element(int e, const Mat2& bar, const Mat4& beam, SparseMatrix& A) const {
+  // The single fields add their 2 x 2 or 4 x 4 part directly (no 6 x 6 staging).
+  switch (field()) {
+    case Field::axial: assembler_.add(e, bar, A); return;
+    case Field::lateral: assembler_.add(e, beam, A); return;
+    case Field::frame: assembler_.add(e, field_matrix(Field::frame, bar, beam), A); return;
   }
 }
 
@@ -162,18 +214,38 @@ void StructuralMatrices::fill_line_mass(double t, Density&& density, bool split,
   for (int e = 0; e < body_.mesh().element_count(); ++e) {
     element_mass(e, t, density, split, mq_.data(), em);
     apply_scheme(em);
-    assembler_.add(e, field_matrix(field(), em.bar, em.beam), M);
+    add_element(e, em.bar, em.beam, M);
   }
   if (with_points) add_point_masses(M);
 }
 
 void StructuralMatrices::fill_mass(double t, SparseMatrix& M) {
-  if (uniform_mass_) {
-    std::copy(point_mass_values_.begin(), point_mass_values_.end(), M.valuePtr());
+  if (separable_mass_) {
+    for (std::size_t k = 0; k < mass_terms_.size(); ++k) {
+      const MassTerm& term = mass_terms_[k];
+      const Grain& g = body_.segment_grain(term.segment);
+      mass_coef_[k] = term.uniform ? body_.section(term.segment).case_mass + g.mass(0.0, t) : g.time_factor(t);
+    }
     double* v = M.valuePtr();
-    for (int k = 0; k < body_.segment_count(); ++k) {
-      const double m = body_.section(k).case_mass + body_.segment_grain(k).mass(0.0, t);
-      for (const Entry& en : unit_mass_by_segment_[k]) v[en.pos] += m * en.value;
+    const std::size_t nnz = static_cast<std::size_t>(M.nonZeros());
+    if (mass_terms_.size() == 1 && mass_terms_[0].lo == 0 && mass_terms_[0].values.size() == nnz) {
+      // One segment over the whole pattern: one pass, M = M_0 + a M_1.
+      const double a = mass_coef_[0];
+      const double* m1 = mass_terms_[0].values.data();
+      if (constant_is_zero_) {
+        for (std::size_t i = 0; i < nnz; ++i) v[i] = a * m1[i];
+      } else {
+        const double* m0 = mass_constant_.data();
+        for (std::size_t i = 0; i < nnz; ++i) v[i] = m0[i] + a * m1[i];
+      }
+      return;
+    }
+    std::copy(mass_constant_.begin(), mass_constant_.end(), v);
+    for (std::size_t k = 0; k < mass_terms_.size(); ++k) {
+      const double a = mass_coef_[k];
+      const std::vector<double>& mk = mass_terms_[k].values;
+      double* w = v + mass_terms_[k].lo;
+      for (std::size_t i = 0; i < mk.size(); ++i) w[i] += a * mk[i];
     }
     return;
   }
@@ -181,12 +253,27 @@ void StructuralMatrices::fill_mass(double t, SparseMatrix& M) {
 }
 
 void StructuralMatrices::fill_mass_rate(double t, SparseMatrix& Mdot) {
-  if (uniform_mass_) {
-    Assembler::clear(Mdot);
+  if (separable_mass_) {
+    // dM/dt = sum_k a_k'(t) M_k (M_0 is constant).
+    for (std::size_t k = 0; k < mass_terms_.size(); ++k) {
+      const MassTerm& term = mass_terms_[k];
+      const Grain& g = body_.segment_grain(term.segment);
+      rate_coef_[k] = term.uniform ? g.rate(0.0, t) : g.time_factor_rate(t);
+    }
     double* v = Mdot.valuePtr();
-    for (int k = 0; k < body_.segment_count(); ++k) {
-      const double r = body_.segment_grain(k).rate(0.0, t);
-      for (const Entry& en : unit_mass_by_segment_[k]) v[en.pos] += r * en.value;
+    const std::size_t nnz = static_cast<std::size_t>(Mdot.nonZeros());
+    if (mass_terms_.size() == 1 && mass_terms_[0].lo == 0 && mass_terms_[0].values.size() == nnz) {
+      const double r = rate_coef_[0];
+      const double* m1 = mass_terms_[0].values.data();
+      for (std::size_t i = 0; i < nnz; ++i) v[i] = r * m1[i];
+      return;
+    }
+    Assembler::clear(Mdot);
+    for (std::size_t k = 0; k < mass_terms_.size(); ++k) {
+      const double r = rate_coef_[k];
+      const std::vector<double>& mk = mass_terms_[k].values;
+      double* w = v + mass_terms_[k].lo;
+      for (std::size_t i = 0; i < mk.size(); ++i) w[i] += r * mk[i];
     }
     return;
   }
@@ -304,15 +391,19 @@ void StructuralMatrices::add_point_masses(SparseMatrix& M) const {
 }
 
 void StructuralMatrices::fill_geometric(std::span<const double> P_q, SparseMatrix& KG) const {
+  Assembler::clear(KG);
+  add_geometric(P_q, KG);
+}
+
+void StructuralMatrices::add_geometric(std::span<const double> P_q, SparseMatrix& A) const {
   const int nq = tables_.points();
   if (P_q.size() != xq_.size()) throw std::invalid_argument("fill_geometric: wrong P size");
-  Assembler::clear(KG);
   if (!has_lateral(field())) return;
   const Mesh& mesh = body_.mesh();
   for (int e = 0; e < mesh.element_count(); ++e) {
     const Mat4 g = tables_.beam_geometric(&P_q[static_cast<std::size_t>(e) * nq],
                                           mesh.element_length(e));
-    assembler_.add(e, field_matrix(field(), Mat2::Zero(), g), KG);
+    add_element(e, Mat2::Zero(), g, A);
   }
 }
 

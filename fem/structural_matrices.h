@@ -32,6 +32,17 @@ class StructuralMatrices {
   const SparseMatrix& stiffness() const { return K_; }
   /// Refills M with the mass at time t (line mass plus point masses).
   void fill_mass(double t, SparseMatrix& M);
+  /// True when M(t) = M_0 + sum_k a_k(t) M_k with constant M_0 (point masses, case mass) and
+  /// M_k (one per segment): every grain separable in time (Grain::separable_in_time), and
+  /// the scheme linear in m or the segment's m(x, t) a scaled fixed profile. fill_mass and
+  /// fill_mass_rate are then one combination of precomputed value arrays, no quadrature.
+  bool mass_is_separable() const { return separable_mass_; }
+  /// Number of the time-dependent terms M_k (0 when the mass is not separable).
+  int mass_term_count() const { return static_cast<int>(mass_terms_.size()); }
+  /// Writes M_0 (k = -1) or M_k (0 <= k < mass_term_count()) into A's values (A on the pattern).
+  void mass_term(int k, SparseMatrix& A) const;
+  /// The coefficients a_k(t) of the last fill_mass (mass_term_count() values).
+  std::span<const double> mass_coefficients() const { return mass_coef_; }
   /// Refills Mdot with dM/dt at time t (point masses are constant), a burning front's
   /// concentrated rate r delta(x - x_f) included as r N(x_f) N(x_f)^T; for lumped mass, the
   /// time derivative of the lumped M(t).
@@ -39,6 +50,8 @@ class StructuralMatrices {
   /// Refills K_G from the axial force at the Gauss points (quadrature_x() order); acts on
   /// the lateral dofs only. P > 0 is tension and stiffens.
   void fill_geometric(std::span<const double> P_q, SparseMatrix& KG) const;
+  /// Adds that K_G to A's values (A holds, e.g., the elastic K already): one pass, no clear.
+  void add_geometric(std::span<const double> P_q, SparseMatrix& A) const;
   /// The same for an axial force constant in each element (P = EA u_x of linear bars):
   /// a scaled sum of precomputed unit-force element matrices, no quadrature.
   void fill_geometric_per_element(std::span<const double> P_e, SparseMatrix& KG) const;
@@ -87,12 +100,9 @@ class StructuralMatrices {
   // The consistent matrices of the concentrated rates (burning fronts) in element e at time
   // t; false when there are none.
   bool add_point_rates(int e, double t, ElementMass& out) const;
-  // Value-array entries (position, value) of one element matrix on the pattern.
-  struct Entry {
-    int pos;
-    double value;
-  };
   void precompute_fast_paths();
+  // Adds the field's element matrix from its bar and beam parts into A's values.
+  void add_element(int e, const Mat2& bar, const Mat4& beam, SparseMatrix& A) const;
 
   const Body& body_;
   Assembler assembler_;
@@ -101,12 +111,22 @@ class StructuralMatrices {
   std::vector<double> xq_;
   std::vector<double> mq_;  // scratch: m at one element's Gauss points
   SparseMatrix K_;
-  // Fast paths: with every grain uniform in x, M(t) = M_points + sum over segments of
-  // m_seg(t) times the segment's unit-mass matrix; K_G from per-element P is a sum of
-  // unit-force element matrices.
-  bool uniform_mass_ = false;
-  std::vector<double> point_mass_values_;
-  std::vector<std::vector<Entry>> unit_mass_by_segment_;
+  // Fast paths. Separable mass: M(t) = M_0 + sum_k a_k(t) M_k; a segment uniform in x has
+  // M_k its unit-mass matrix and a_k = m_case + m_prop(t), a separable one M_k the matrix
+  // of its profile p(x) and a_k = s(t) (its case mass in M_0). M_k is kept as the dense
+  // slice [lo, lo + size) of the value array that its segment's elements touch.
+  // K_G from per-element P is a sum of unit-force element matrices.
+  struct MassTerm {
+    int segment = 0;
+    bool uniform = false;
+    int lo = 0;
+    std::vector<double> values;
+  };
+  bool separable_mass_ = false;
+  bool constant_is_zero_ = true;
+  std::vector<double> mass_constant_;  // M_0's values, pattern order
+  std::vector<MassTerm> mass_terms_;
+  std::vector<double> mass_coef_, rate_coef_;
   std::vector<double> unit_geometric_;  // element_count * element_dofs^2, pattern order
 };
 

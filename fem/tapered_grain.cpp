@@ -44,6 +44,18 @@ double TaperedGrain::rate(double x, double t) const {
   return -(m_aft_ + (m_fwd_ - m_aft_) * s) / tb;
 }
 
+double TaperedGrain::mass_profile(double x) const { return m_aft_ + (m_fwd_ - m_aft_) * fraction(x); }
+
+// Only meaningful with t_aft == t_fwd (separable_in_time), where t_b is the common time.
+double TaperedGrain::time_factor(double t) const {
+  if (t <= 0.0) return 1.0;
+  return t >= t_aft_ ? 0.0 : 1.0 - t / t_aft_;
+}
+
+double TaperedGrain::time_factor_rate(double t) const {
+  return (t < 0.0 || t >= t_aft_) ? 0.0 : -1.0 / t_aft_;
+}
+
 double TaperedGrain::burnout_time() const { return std::max(t_aft_, t_fwd_); }
 
 double TaperedGrain::depletion_time() const {

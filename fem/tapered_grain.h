@@ -22,6 +22,13 @@ class TaperedGrain final : public Grain {
   double rate(double x, double t) const override;
   double burnout_time() const override;
   bool uniform_in_x() const override { return m_aft_ == m_fwd_ && t_aft_ == t_fwd_; }
+  /// Separable when every point burns out together: m_prop(x, 0) (1 - t / t_b).
+  bool separable_in_time() const override { return t_aft_ == t_fwd_; }
+  /// m_prop(x, 0), linear along the segment.
+  double mass_profile(double x) const override;
+  /// 1 - t / t_b until t_b, then 0 (1 before t = 0).
+  double time_factor(double t) const override;
+  double time_factor_rate(double t) const override;
   double next_breakpoint(double x, double t) const override;
   double depletion_time() const override;
 

@@ -22,3 +22,8 @@ vmbeam_add_test(dynamics_fe_galerkin_tests LABEL verification
 vmbeam_add_test(dynamics_solver_backend_tests LABEL verification
   SOURCES test_solver_backends.cpp
   LIBS vmbeam_dynamics)
+
+# The separable refill of M(t), dM/dt and the rigid projection against the quadrature refill.
+vmbeam_add_test(dynamics_separable_mass_tests LABEL unit
+  SOURCES test_separable_mass.cpp
+  LIBS vmbeam_dynamics)
