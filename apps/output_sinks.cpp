@@ -6,6 +6,7 @@
 
 #include "apps/field_sampling.h"
 #include "apps/model_builder.h"
+#include "numerics/number_text.h"
 
 namespace vmbeam::app {
 
@@ -16,7 +17,15 @@ HistorySink::HistorySink(const OutputFolder& folder, std::string name)
 }
 
 void HistorySink::add(const HistoryRow& row) {
-  file_.write([&](std::ostream& os) { write_history_row(os, row); });
+  // The columns of write_history_row (apps/field_sampling.cpp) with the same digits, formatted
+  // by std::to_chars on the stack and written once: a row costs a small part of a step even
+  // with output.every = 1 (docs/benchmark.md, "The output row").
+  const double vals[] = {row.t, row.mass_total, row.X, row.Xdot, row.Xddot, row.thrust, row.pressure,
+                         row.u_aft, row.u_mid, row.u_fwd, row.elongation, row.y_aft, row.y_mid, row.y_fwd,
+                         row.P_aft, row.P_mid, row.P_fwd, row.energy, row.x_cm};
+  char text[std::size(vals) * (numerics::general_text_max + 1) + 1];
+  const char* end = numerics::csv_line_text(text, vals, 12);
+  file_.write(std::string_view(text, static_cast<std::size_t>(end - text)));
 }
 
 ShapesSink::ShapesSink(const OutputFolder& folder) : file_(folder.create("shapes.csv")) {
