@@ -1,6 +1,6 @@
-// Times one coupled axial + lateral step with a non-uniform grain (the port grain of
-// meshes/port_grain.toml, whose M(t) is refilled by quadrature split at its stations) beside
-// the paper's uniform grain, at 100 and 1,000 elements, and counts heap allocations inside the
+// Times one coupled axial + lateral step with non-uniform grains (tapered, table, end-burner
+// and the port grain of meshes/port_grain.toml, whose M(t) is refilled by quadrature split at
+// its stations) beside the paper's uniform grain, at 100 and 1,000 elements, and counts heap allocations inside the
 // timed steps (docs/benchmark.md, "Non-uniform grains"). A program, not a test.
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -19,7 +19,9 @@
 #include "dynamics/lateral_system.h"
 #include "dynamics/rocket_loads.h"
 #include "fem/body.h"
+#include "fem/end_burner_grain.h"
 #include "fem/port_grain.h"
+#include "fem/table_grain.h"
 #include "fem/tapered_grain.h"
 #include "fluid/flow_model.h"
 #include "fluid/port_burn.h"
@@ -198,13 +200,25 @@ int main(int argc, char** argv) {
     const Result u = time_steps(uniform, 0.0, seconds);
     std::printf("%9d  %-22s %10.2f %10.2f %10.2f %8s %10.2f %9s %7ld\n", n, "uniform (paper)", u.us_per_step,
                 u.us_axial, u.us_lateral, "1", u.cpu_us_per_step, "1", u.allocations);
-    {
-      // The tapered grain of meshes/tapered.toml: the other kinds' non-uniform path, for scale.
-      Model m(fem::Body(fem::make_mesh({{kLength, n, 1.0}}), {{kE, kArea, kI, 0.001}},
-                        {std::make_shared<fem::TaperedGrain>(-50.0, 50.0, 0.014, 0.006, 2.5, 3.0)}, {}),
+    // The other kinds on the paper's flow: the tapered grain of meshes/tapered.toml (two
+    // burnout times: quadrature, one breakpoint), the same taper burning out at once
+    // (separable: the precomputed refill), a table grain and an end-burner (quadrature, its
+    // front crossing elements as the steps run).
+    const std::shared_ptr<const fem::Grain> kinds[] = {
+        std::make_shared<fem::TaperedGrain>(-50.0, 50.0, 0.014, 0.006, 2.5, 3.0),
+        std::make_shared<fem::TaperedGrain>(-50.0, 50.0, 0.014, 0.006, 2.75, 2.75),
+        std::make_shared<fem::TableGrain>(std::vector<double>{-50.0, -12.5, 20.0, 50.0}, std::vector<double>{0.0, 1.0, 3.0},
+                                          std::vector<std::vector<double>>{{0.014, 0.012, 0.008, 0.006},
+                                                                           {0.008, 0.007, 0.005, 0.004},
+                                                                           {0.0, 0.0, 0.0, 0.0}},
+                                          -50.0, 50.0),
+        std::make_shared<fem::EndBurnerGrain>(-50.0, 50.0, 0.011, fem::BurnFace::aft, 50.0)};
+    const char* names[] = {"tapered (reference)", "tapered, one burnout", "table", "end-burner"};
+    for (std::size_t i = 0; i < std::size(kinds); ++i) {
+      Model m(fem::Body(fem::make_mesh({{kLength, n, 1.0}}), {{kE, kArea, kI, 0.001}}, {kinds[i]}, {}),
               Uniform::flow());
       const Result p = time_steps(m, 0.0, seconds);
-      std::printf("%9d  %-22s %10.2f %10.2f %10.2f %8.3f %10.2f %9.3f %7ld\n", n, "tapered (reference)", p.us_per_step,
+      std::printf("%9d  %-22s %10.2f %10.2f %10.2f %8.3f %10.2f %9.3f %7ld\n", n, names[i], p.us_per_step,
                   p.us_axial, p.us_lateral, p.us_per_step / u.us_per_step, p.cpu_us_per_step,
                   p.cpu_us_per_step / u.cpu_us_per_step, p.allocations);
     }

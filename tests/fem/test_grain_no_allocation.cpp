@@ -14,6 +14,7 @@
 #include "dynamics/lateral_system.h"
 #include "dynamics/rocket_loads.h"
 #include "fem/end_burner_grain.h"
+#include "fem/port_grain.h"
 #include "fem/quasi_static_force.h"
 #include "fem/structural_matrices.h"
 #include "fem/table_grain.h"
@@ -156,6 +157,49 @@ TEST(GrainNoAllocation, StepsWithNonUniformGrainsAllocateNoMoreThanUniform) {
           EXPECT_LE(worst_step_allocations(body(g, 100), scheme, quasi_static, extras, 200), base)
               << "scheme " << static_cast<int>(scheme) << ", quasi-static " << quasi_static << ", extras " << extras;
         }
+      }
+    }
+  }
+}
+
+// A port grain from a hand-made burn history: three stations, four rows 0.5 s apart, the port
+// radius growing from 2.5 at 0.4 per second at the head end and 0.3 at the nozzle end, no
+// face burning (docs/grains.md Sec. 4 for the history's layout).
+std::shared_ptr<const fem::Grain> port_grain() {
+  fem::PortGrainHistory h;
+  h.stations = {-0.5 * kL, 0.0, 0.5 * kL};
+  h.dt = 0.5;
+  const double rate[3] = {0.3, 0.35, 0.4};
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      h.radius.push_back(2.5 + rate[j] * h.dt * i);
+      h.radius_rate.push_back(rate[j]);
+    }
+    h.face_aft.push_back(-0.5 * kL);
+    h.face_fwd.push_back(0.5 * kL);
+    h.face_aft_rate.push_back(0.0);
+    h.face_fwd_rate.push_back(0.0);
+  }
+  h.burned_out = false;
+  return std::make_shared<fem::PortGrain>(5.0, 1.632e-4, std::move(h));
+}
+
+// Every grain kind, the gimbal set (so RocketLoads::at integrates the nozzle mass flow over the
+// grain each step) and with the pipe flow and the mass-rate term: not one allocation in any of
+// 100 coupled steps, for the dynamic and the quasi-static axial force. The kinds: uniform,
+// tapered with one burnout time (the separable refill), tapered with two, table, end-burner
+// (its front crossing elements) and port.
+TEST(GrainNoAllocation, GimballedStepsOfEveryGrainKindAllocateNothing) {
+  if (!vmbeam::test::counting_available) GTEST_SKIP() << vmbeam::test::counting_unavailable_reason;
+  std::vector<std::shared_ptr<const fem::Grain>> kinds = grains();
+  kinds.push_back(std::make_shared<fem::UniformGrain>(0.009, 0.003));
+  kinds.push_back(std::make_shared<fem::TaperedGrain>(-0.5 * kL, 0.5 * kL, 0.014, 0.006, 2.75, 2.75));
+  kinds.push_back(port_grain());
+  for (std::size_t i = 0; i < kinds.size(); ++i) {
+    for (bool quasi_static : {false, true}) {
+      for (bool extras : {false, true}) {
+        EXPECT_EQ(worst_step_allocations(body(kinds[i], 100), fem::MassScheme::consistent, quasi_static, extras, 100), 0)
+            << "grain " << i << ", quasi-static " << quasi_static << ", extras " << extras;
       }
     }
   }
