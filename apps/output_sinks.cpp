@@ -6,7 +6,7 @@
 
 #include "apps/field_sampling.h"
 #include "apps/model_builder.h"
-#include "numerics/number_text.h"
+#include "numerics/csv_text.h"
 
 namespace vmbeam::app {
 

@@ -4,6 +4,7 @@
 add_library(vmbeam_numerics
   parameter_error.cpp
   number_text.cpp
+  csv_text.cpp
   gauss_legendre.cpp
   cholmod_factor.cpp
   banded_factor.cpp

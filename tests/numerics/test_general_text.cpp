@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "numerics/number_text.h"
+#include "numerics/csv_text.h"
 
 namespace {
 
