@@ -50,3 +50,8 @@ vmbeam_add_test(dynamics_galerkin_moving_front_tests LABEL verification
 vmbeam_add_test(dynamics_fe_galerkin_moving_tests LABEL verification
   SOURCES test_fe_galerkin_moving.cpp
   LIBS vmbeam_app)
+
+# The separable refill of M(t), dM/dt and the rigid projection against the quadrature refill.
+vmbeam_add_test(dynamics_separable_mass_tests LABEL unit
+  SOURCES test_separable_mass.cpp
+  LIBS vmbeam_dynamics)
