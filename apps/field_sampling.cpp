@@ -66,10 +66,14 @@ HistoryRow sample_history(const dyn::TransientView& v) {
   return r;
 }
 
+std::array<double, 19> history_values(const HistoryRow& r) {
+  return {r.t,     r.mass_total, r.X,     r.Xdot,  r.Xddot, r.thrust, r.pressure,
+          r.u_aft, r.u_mid,      r.u_fwd, r.elongation, r.y_aft, r.y_mid, r.y_fwd,
+          r.P_aft, r.P_mid,      r.P_fwd, r.energy, r.x_cm};
+}
+
 void write_history_row(std::ostream& os, const HistoryRow& r) {
-  const double vals[] = {r.t, r.mass_total, r.X, r.Xdot, r.Xddot, r.thrust, r.pressure,
-                         r.u_aft, r.u_mid, r.u_fwd, r.elongation, r.y_aft, r.y_mid, r.y_fwd,
-                         r.P_aft, r.P_mid, r.P_fwd, r.energy, r.x_cm};
+  const auto vals = history_values(r);
   for (std::size_t i = 0; i < std::size(vals); ++i) os << (i ? "," : "") << vals[i];
   os << '\n';
 }

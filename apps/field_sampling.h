@@ -2,6 +2,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <array>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -22,6 +23,8 @@ struct HistoryRow {
 
 std::string history_header();
 HistoryRow sample_history(const dyn::TransientView& v);
+/// The row's values in history_header's column order: the one place that order is kept.
+std::array<double, 19> history_values(const HistoryRow& r);
 void write_history_row(std::ostream& os, const HistoryRow& r);
 /// Rows t, x, u, y, P at every node (P the mean of the adjacent elements' EA u_x).
 void write_shape(std::ostream& os, const dyn::TransientView& v);

@@ -10,52 +10,43 @@
 
 namespace vmbeam::app {
 
-HistorySink::HistorySink(const OutputFolder& folder, std::string name)
-    : name_(std::move(name)), file_(folder.create(name_)) {
-  file_.precision(12);
-  file_.write(history_header() + "\n");
-}
+HistorySink::HistorySink(const OutputFolder& folder, std::string name) : HistorySink(folder, std::move(name), false) {}
 
 HistorySink::HistorySink(const OutputFolder& folder, std::string name, bool planar)
     : name_(std::move(name)), file_(folder.create(name_)), planar_(planar) {
   file_.precision(12);
-  row_.precision(12);
   file_.write(history_header() + (planar_ ? planar_history_header() : std::string()) + "\n");
 }
 
 void HistorySink::observe(const dyn::TransientView& v) {
-  if (!planar_ || !v.planar) {
+  if (planar_ && v.planar) {
+    write(sample_history(v), planar_values(v));
+  } else {
     add(sample_history(v));
-    return;
   }
-  row_.str(std::string());
-  write_history_row(row_, sample_history(v));
-  std::string line = row_.str();
-  if (!line.empty() && line.back() == '\n') line.pop_back();
-  file_.write([&](std::ostream& os) {
-    os << line;
-    write_planar_columns(os, v);
-    os << '\n';
-  });
 }
 
 std::string planar_history_header() { return ",Y,Ydot,theta,theta_dot,flight_path_angle"; }
 
-void write_planar_columns(std::ostream& os, const dyn::TransientView& v) {
+std::array<double, 5> planar_values(const dyn::TransientView& v) {
   const dyn::PlanarState& s = *v.planar;
-  os << ',' << s.Y << ',' << s.Ydot << ',' << v.theta0 + s.phi << ',' << s.phidot << ','
-     << dyn::flight_path_angle(s, v.theta0);
+  return {s.Y, s.Ydot, v.theta0 + s.phi, s.phidot, dyn::flight_path_angle(s, v.theta0)};
 }
 
-void HistorySink::add(const HistoryRow& row) {
-  // The columns of write_history_row (apps/field_sampling.cpp) with the same digits, formatted
-  // by std::to_chars on the stack and written once: a row costs a small part of a step even
+void HistorySink::add(const HistoryRow& row) { write(row, {}); }
+
+void HistorySink::write(const HistoryRow& row, std::span<const double> extra) {
+  // history_values' columns and then the extra ones, at the stream's 12 digits, formatted by
+  // std::to_chars on the stack and written once: a row costs a small part of a step even
   // with output.every = 1 (docs/benchmark.md, "The output row").
-  const double vals[] = {row.t, row.mass_total, row.X, row.Xdot, row.Xddot, row.thrust, row.pressure,
-                         row.u_aft, row.u_mid, row.u_fwd, row.elongation, row.y_aft, row.y_mid, row.y_fwd,
-                         row.P_aft, row.P_mid, row.P_fwd, row.energy, row.x_cm};
-  char text[std::size(vals) * (numerics::general_text_max + 1) + 1];
-  const char* end = numerics::csv_line_text(text, vals, 12);
+  constexpr std::size_t max_values = 19 + 5;
+  std::array<double, max_values> vals;
+  const auto base = history_values(row);
+  const std::size_t n = base.size() + std::min(extra.size(), max_values - base.size());
+  std::copy(base.begin(), base.end(), vals.begin());
+  std::copy_n(extra.begin(), n - base.size(), vals.begin() + base.size());
+  char text[max_values * (numerics::general_text_max + 1) + 1];
+  const char* end = numerics::csv_line_text(text, std::span<const double>(vals.data(), n), 12);
   file_.write(std::string_view(text, static_cast<std::size_t>(end - text)));
 }
 

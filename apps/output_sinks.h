@@ -1,8 +1,9 @@
 // The output files as sinks, fed by the transient's observer (run, compare) or by the series.
 #pragma once
 
+#include <array>
 #include <memory>
-#include <sstream>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -45,14 +46,17 @@ class HistorySink final : public OutputSink {
  private:
   std::string name_;
   CheckedFile file_;
+  /// One row: the history columns and then `extra` (the planar ones), written at once.
+  void write(const HistoryRow& row, std::span<const double> extra);
+
   bool planar_ = false;
-  std::ostringstream row_;  // the base row of a planar output, before its own columns
 };
 
 /// The planar model's columns after history_header()'s (README "Planar flight").
 std::string planar_history_header();
-/// Writes ",Y,Ydot,theta,theta_dot,flight_path_angle" of the view's planar state (radians).
-void write_planar_columns(std::ostream& os, const dyn::TransientView& v);
+/// Y, Ydot, theta, theta_dot, flight_path_angle of the view's planar state (radians), in
+/// planar_history_header's order.
+std::array<double, 5> planar_values(const dyn::TransientView& v);
 
 /// shapes.csv: the nodal fields at the shape times, from the transient's view or from rows
 /// the series writes.

@@ -135,8 +135,19 @@ SeriesKind series_kind(const Deck& deck) {
   if (!deck.point_masses.empty()) {
     throw InputError("point_mass", "", "the series solutions (paper Sec. V and its Galerkin extension) have no point masses");
   }
-  if (deck.flow.model.gimbal.angle != 0.0) {
-    throw InputError("flow.gimbal_angle", format_value(deck.flow.model.gimbal.angle), "the series solution has no gimbal force");
+  if (deck.flow.model.gimbal_active()) {
+    throw InputError("flow.gimbal_angle", format_value(deck.flow.model.gimbal.angle),
+                     "the series solution has no gimbal force (neither a constant angle nor a schedule)");
+  }
+  if (deck.model.flight == dyn::FlightModel::planar) {
+    throw InputError("model.flight", "\"planar\"", "the series solution flies a straight path");
+  }
+  if (deck.model.end_loads == EndLoads::follower) {
+    throw InputError("model.end_loads", "\"follower\"", "the series solution has the paper's axis-fixed end loads");
+  }
+  if (deck.flow.model.distributed.coriolis) {
+    throw InputError(deck.model.gas_coriolis ? "model.gas_coriolis" : "model.pipe_flow", "true",
+                     "the series solution leaves out the gas's Coriolis term (docs/flow_terms.md)");
   }
   if (deck.model.pressure_tension != PressureTension::wall || deck.model.axial_force != AxialForceModel::dynamic ||
       deck.model.mass_rate_term) {

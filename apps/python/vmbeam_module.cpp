@@ -165,16 +165,12 @@ py::dict run(const py::object& deck_obj, const py::object& set) {
   std::vector<std::vector<double>> history(names.size());
   std::vector<std::vector<double>> shape_cols(5);  // t, x, u, y, P
   ElongationTracker tracker(setup.static_elongation());
-  std::ostringstream row_text, shape_text;
-  row_text.precision(17);
+  std::ostringstream shape_text;
   shape_text.precision(17);
   const auto output = [&](const dyn::TransientView& v) {
-    // The rows are the CSV writer's own, so the columns and their order cannot drift apart.
-    row_text.str("");
-    write_history_row(row_text, sample_history(v));
-    std::stringstream fields(row_text.str());
-    std::size_t c = 0;
-    for (std::string f; std::getline(fields, f, ',') && c < names.size(); ++c) history[c].push_back(std::stod(f));
+    // The values in the CSV writer's own column order (history_values), so the columns cannot drift apart.
+    const auto vals = history_values(sample_history(v));
+    for (std::size_t c = 0; c < names.size() && c < vals.size(); ++c) history[c].push_back(vals[c]);
     tracker.add(v.t, (*v.u)[v.u->size() - 1] - (*v.u)[0]);
     if (v.shape) {
       shape_text.str("");

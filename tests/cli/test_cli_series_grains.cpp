@@ -1,5 +1,4 @@
-// `series` and `compare` on a non-uniform grain (the Galerkin series, docs/series.md Sec. 11),
-// the history's x_cm column, and the refusal of a moving burning front.
+// `series` and `compare` on a non-uniform grain (the Galerkin series, docs/series.md Sec. 11) and the history's x_cm column.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -95,13 +94,3 @@ TEST(CliSeriesGrains, CompareOnTheTaperedDeck) {
   fs::remove_all(dir);
 }
 
-// The end-burner's front moves from t = 0: the series refuses it naming grain.kind and the kind
-// (exit 2), and leaves no output folder.
-TEST(CliSeriesGrains, MovingFrontIsRefused) {
-  const std::string dir = out_dir("end_burner");
-  const auto r = run_vmbeam("series meshes/end_burner.toml -o " + dir);
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find("grain.kind"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("end-burner"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir));
-}

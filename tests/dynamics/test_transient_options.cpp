@@ -378,7 +378,7 @@ TEST(TransientOptions, EffectiveTensionBendsAtTheEffectivePrestress) {
   }
 }
 
-// model.pipe_flow: the gas's centrifugal term m_F v^2 y'' acts as a compression
+// The centrifugal part of model.pipe_flow: the gas's term m_F v^2 y'' acts as a compression
 // m_F v^2 = Mdot(x)^2 / (rho A_F), with Mdot(x) = r (L/2 - x) from continuity (4.1, 4.4) and
 // rho = p/(R T) (4.5) (docs Sec. 4). To make it measurable the grain burns at twice the
 // paper's rate (r = 0.008 lb s/in^2, nozzle Mach 0.34, still inside the 0.4 of Sec. 4.1) and
