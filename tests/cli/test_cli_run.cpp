@@ -8,7 +8,9 @@
 #include <sstream>
 
 #include "cli_runner.h"
+#include "csv_column.h"
 
+using vmbeam::test::column;
 using vmbeam::test::run_vmbeam;
 
 namespace {
@@ -19,26 +21,6 @@ std::string out_dir(const std::string& name) {
   const auto p = fs::temp_directory_path() / ("vmbeam_run_" + name);
   fs::remove_all(p);
   return p.string();
-}
-
-// Column `name` of a CSV file with a header row.
-std::vector<double> column(const std::string& path, const std::string& name) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::stringstream hs(line);
-  int idx = -1, k = 0;
-  for (std::string h; std::getline(hs, h, ','); ++k)
-    if (h == name) idx = k;
-  EXPECT_GE(idx, 0) << name;
-  std::vector<double> v;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::string cell;
-    for (int i = 0; i <= idx; ++i) std::getline(ls, cell, ',');
-    v.push_back(std::stod(cell));
-  }
-  return v;
 }
 
 }  // namespace

@@ -13,7 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
+#include "csv_column.h"
 
+using vmbeam::test::column;
 using vmbeam::test::run_vmbeam;
 
 namespace {
@@ -24,27 +26,6 @@ std::string out_dir(const std::string& name) {
   const auto p = fs::temp_directory_path() / ("vmbeam_series_moving_" + name);
   fs::remove_all(p);
   return p.string();
-}
-
-// Column `name` of a CSV file with a header row.
-std::vector<double> column(const std::string& path, const std::string& name) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::stringstream hs(line);
-  int idx = -1, k = 0;
-  for (std::string h; std::getline(hs, h, ','); ++k)
-    if (h == name) idx = k;
-  EXPECT_GE(idx, 0) << name << " in " << path;
-  std::vector<double> v;
-  if (idx < 0) return v;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::string cell;
-    for (int i = 0; i <= idx; ++i) std::getline(ls, cell, ',');
-    v.push_back(std::stod(cell));
-  }
-  return v;
 }
 
 // meshes/end_burner.toml with the front at x_f = -50 + v t: M = m_c L + m_p (L/2 - x_f) and
