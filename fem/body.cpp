@@ -21,6 +21,32 @@ Body::Body(Mesh mesh, std::vector<Section> sections,
       throw std::invalid_argument("body: element refers to a missing segment");
     }
   }
+  const bool separable = std::all_of(grains_.begin(), grains_.end(), [](const auto& g) { return g->separable_in_time(); });
+  if (!separable) return;
+  // A separable grain has no breakpoints, so each element is one smooth piece: the same
+  // points and weights as the quadrature of mass_moments, summed once.
+  const numerics::GaussRule& rule = numerics::gauss_legendre(kMomentRule);
+  profile_moments_.assign(sections_.size(), MassMoments{});
+  for (int e = 0; e < mesh_.element_count(); ++e) {
+    const double a = mesh_.x[mesh_.elements[e].n0], b = mesh_.x[mesh_.elements[e].n1];
+    const int k = mesh_.elements[e].segment;
+    for (int q = 0; q < rule.size(); ++q) {
+      const double x = a + 0.5 * (b - a) * (rule.points[q] + 1.0);
+      const double w = rule.weights[q] * 0.5 * (b - a);
+      const double dc = sections_[k].case_mass * w, dp = grains_[k]->mass_profile(x) * w;
+      constant_moments_.mass += dc;
+      constant_moments_.first += dc * x;
+      constant_moments_.second += dc * x * x;
+      profile_moments_[k].mass += dp;
+      profile_moments_[k].first += dp * x;
+      profile_moments_[k].second += dp * x * x;
+    }
+  }
+  for (const auto& p : points_) {
+    constant_moments_.mass += p.mass;
+    constant_moments_.first += p.mass * p.x;
+    constant_moments_.second += p.mass * p.x * p.x + p.inertia;
+  }
 }
 
 double Body::line_mass(int e, double x, double t) const {
@@ -32,6 +58,16 @@ double Body::line_mass_rate(int e, double x, double t) const {
 }
 
 Body::MassMoments Body::mass_moments(double t, int quadrature_points) const {
+  if (!profile_moments_.empty() && quadrature_points == kMomentRule) {
+    MassMoments mm = constant_moments_;
+    for (std::size_t k = 0; k < profile_moments_.size(); ++k) {
+      const double s = grains_[k]->time_factor(t);
+      mm.mass += s * profile_moments_[k].mass;
+      mm.first += s * profile_moments_[k].first;
+      mm.second += s * profile_moments_[k].second;
+    }
+    return mm;
+  }
   const numerics::GaussRule& rule = numerics::gauss_legendre(quadrature_points);
   MassMoments mm;
   for (int e = 0; e < mesh_.element_count(); ++e) {

@@ -55,7 +55,13 @@ class Body {
     double first = 0.0;
     double second = 0.0;
   };
-  MassMoments mass_moments(double t, int quadrature_points = 8) const;
+  /// With every grain separable in time (Grain::separable_in_time) the default rule's moments
+  /// are a constant part plus each segment's time_factor(t) times its profile's moments, both
+  /// integrated once at construction by the same rule: no quadrature per call, so a history
+  /// row's centre of mass costs a few operations (docs/benchmark.md, "The output row").
+  MassMoments mass_moments(double t, int quadrature_points = kMomentRule) const;
+  /// The Gauss rule of mass_moments by default (points per smooth piece of an element).
+  static constexpr int kMomentRule = 8;
   /// Total mass rate dM/dt = int dm/dt dx plus the grains' concentrated rates (a burning
   /// front's), split as mass_moments (point masses are constant); minus the mass flow the
   /// burning grain sends to the nozzle (4.1 at x = -L/2).
@@ -68,6 +74,9 @@ class Body {
   std::vector<Section> sections_;
   std::vector<std::shared_ptr<const Grain>> grains_;
   std::vector<PointMass> points_;
+  // The separable form of mass_moments' default rule: empty unless every grain is separable.
+  MassMoments constant_moments_;
+  std::vector<MassMoments> profile_moments_;  // per segment: int p(x) x^j dx over its elements
 };
 
 }  // namespace vmbeam::fem

@@ -447,3 +447,32 @@ TEST(GrainSpecialCases, LumpedRateOfANonUniformGrainIsTheDerivative) {
 }
 
 }  // namespace
+
+// A body whose grains are all separable in time takes its mass moments from sums made at
+// construction (no quadrature per call): against the closed forms of a linear taper burning out
+// at once, with the case and a point mass, before, during and after the burn, and against the
+// quadrature of another rule (exact for these polynomials) that does not take the shortcut.
+TEST(Body, SeparableMassMomentsAgainstClosedForms) {
+  constexpr double tb = 2.0;
+  const auto grain = std::make_shared<TaperedGrain>(-5.0, 5.0, kMa, kMf, tb, tb);
+  ASSERT_TRUE(grain->separable_in_time());
+  const Section s{1.0e3, 1.0, 1.0, kCase};
+  const PointMass p{0.8, 0.05, 3.5};
+  const Body body(make_mesh({{L, 7, 1.7}}), {s}, {grain}, {p});
+  for (double t : {0.0, 0.6, 1.3, 2.0, 2.7}) {
+    const double f = std::max(0.0, 1.0 - t / tb);
+    // m(x) = kCase + f (kMa + (kMf - kMa) (x + 5) / 10) on [-5, 5]; int x^j of (x + 5)/10.
+    const double slope = f * (kMf - kMa) / L;
+    const double m0 = kCase + f * kMa + slope * 5.0;  // the line mass as a + slope x
+    const double mass = m0 * L + p.mass;
+    const double first = slope * (2.0 * 125.0 / 3.0) + p.mass * p.x;
+    const double second = m0 * (2.0 * 125.0 / 3.0) + p.mass * p.x * p.x + p.inertia;
+    const auto mm = body.mass_moments(t);
+    EXPECT_NEAR(mm.mass, mass, 1e-13 * mass) << t;
+    EXPECT_NEAR(mm.first, first, 1e-13 * mass * L) << t;
+    EXPECT_NEAR(mm.second, second, 1e-13 * second) << t;
+    const auto quad = body.mass_moments(t, 5);
+    EXPECT_NEAR(mm.first, quad.first, 1e-13 * mass * L) << t;
+    EXPECT_NEAR(mm.second, quad.second, 1e-13 * second) << t;
+  }
+}
