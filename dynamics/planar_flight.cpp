@@ -120,14 +120,15 @@ void PlanarFlight::step(PlanarState& s, const PlanarDrive& d_new, double dt) con
     n.Y = old.Y + dt * old.Ydot + dt * dt * (2.0 * old.Yddot + n.Yddot) / 6.0;
     n.phi = old.phi + dt * old.phidot + dt * dt * (2.0 * old.phiddot + n.phiddot) / 6.0;
   };
-  for (int k = 0; k < kMaxIterations; ++k) {
+  bool settled = false;
+  for (int k = 0; k < kMaxIterations && !settled; ++k) {
     kinematics();
     const double aX = n.Xddot, aY = n.Yddot, aphi = n.phiddot;
     accelerate(n, d_new);
-    const bool settled = std::abs(n.Xddot - aX) <= kTolerance * a_scale && std::abs(n.Yddot - aY) <= kTolerance * a_scale &&
-                         std::abs(n.phiddot - aphi) <= kTolerance * r_scale;
-    if (settled) break;
+    settled = std::abs(n.Xddot - aX) <= kTolerance * a_scale && std::abs(n.Yddot - aY) <= kTolerance * a_scale &&
+              std::abs(n.phiddot - aphi) <= kTolerance * r_scale;
   }
+  if (!settled) throw PlanarIterationError("the planar rigid step did not settle within its iteration limit");
   kinematics();
   s = n;
 }

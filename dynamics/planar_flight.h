@@ -1,11 +1,19 @@
 // Planar rigid flight: X, Y along and across the initial flight path and the attitude theta (docs/planar.md).
 #pragma once
 
+#include <stdexcept>
 
 #include "dynamics/rocket_loads.h"
 #include "fem/body.h"
 
 namespace vmbeam::dyn {
+
+/// The implicit rigid step did not settle within PlanarFlight::kMaxIterations (a step far too
+/// long for the attitude's rates): the transient reports it as a divergence at its time.
+class PlanarIterationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// The rigid state of the planar model in the path axes (docs/planar.md Sec. 1): X along the
 /// initial flight path, Y across it (+Y to the left of the path, the side +y of the body at
@@ -51,7 +59,7 @@ class PlanarFlight {
   /// velocities by the trapezoidal rule, the positions by the linear-acceleration rule
   /// (Newmark 1959, gamma = 1/2, beta = 1/6), the implicit accelerations at t + dt by
   /// fixed-point iteration until they change by less than kTolerance of their scale (at
-  /// most kMaxIterations; docs/planar.md P.10).
+  /// most kMaxIterations, else PlanarIterationError; docs/planar.md P.10).
   void step(PlanarState& s, const PlanarDrive& d_new, double dt) const;
   double theta0() const { return theta0_; }
   double g_X() const { return g_X_; }

@@ -149,7 +149,11 @@ TransientStats run_transient(AxialSystem& axial, LateralSystem& lateral, const E
     ia->step(ta, dt);
     il->step(tl, dt);
     if (planar_flight) {
-      flight->step(planar, flight->drive(ta, axial.loads()), dt);
+      try {
+        flight->step(planar, flight->drive(ta, axial.loads()), dt);
+      } catch (const PlanarIterationError& e) {
+        throw DivergenceError(std::string(e.what()) + " at t = " + numerics::number_text(ta) + "; reduce solver.dt");
+      }
       planar_to_rigid();
     } else {
       rigid = advance_rigid(rigid, rigid_accel(axial), dt);

@@ -464,7 +464,8 @@ TEST(ProgressBar, EstimateFromTheRateSoFar) {
 
 // On a terminal (a pseudo-terminal here) the bar shows the estimated total, and it agrees
 // with the wall time of the whole run measured here within 35 % (the rate is steady; start-up
-// and the final writes are outside the estimate). Before, the bar had no total.
+// and the final writes are outside the estimate). Before, the bar had no total. The bar first
+// draws after 1 s, so the run is made long enough (about 2.5 s on an idle machine) to draw.
 TEST(ProgressBar, ShowsTheEstimatedTotalOnATerminal) {
   const Scratch base("bar");
   const fs::path dir = base.path / "out";
@@ -474,7 +475,7 @@ TEST(ProgressBar, ShowsTheEstimatedTotalOnATerminal) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const std::string out = dir.string();
-    ::execl(VMBEAM_EXE, VMBEAM_EXE, "run", "meshes/paper.toml", "-o", out.c_str(), "--set", "solver.t_end=0.3",
+    ::execl(VMBEAM_EXE, VMBEAM_EXE, "run", "meshes/paper.toml", "-o", out.c_str(), "--set", "solver.t_end=0.8",
             static_cast<char*>(nullptr));
     ::_exit(127);
   }

@@ -390,3 +390,26 @@ TEST(PlanarFlight, JetDampingFromTheRateMomentsEqualsTheBoreIntegral) {
     }
   }
 }
+
+// The implicit rigid step iterates a map that contracts by about dt D / (2 I): with D / I =
+// 2 beta = 0.727 1/s on the paper's body a step of 10 s (factor 3.6) cannot settle, and is
+// refused with PlanarIterationError instead of returning an unconverged state; a step the
+// elastic fields take (1e-4 s, factor 4e-5) settles.
+TEST(PlanarFlight, AStepThatCannotSettleIsAnError) {
+  const fem::Body body(fem::make_mesh({{100.0, 20, 1.0}}), {{30e6, 7.53, 10.48, 0.0}},
+                       {std::make_shared<fem::UniformGrain>(0.011, 0.004)}, {});
+  fluid::FlowModel flow;
+  flow.pressure = std::make_shared<fluid::ConstantPressure>(2000.0);
+  flow.nozzle = {36.4, 18.2};
+  const dyn::RocketLoads loads(body, flow);
+  const dyn::PlanarFlight flight(body, 386.09, 90.0);
+  const dyn::PlanarDrive d = flight.drive(0.0, loads.at(0.0));
+  ASSERT_NEAR(d.jet_damping / d.inertia, 2.0 * 0.004 / 0.011, 1e-9);
+  dyn::PlanarState s;
+  s.phidot = 1.0;
+  flight.accelerate(s, d);
+  dyn::PlanarState ok = s;
+  EXPECT_NO_THROW(flight.step(ok, d, 1e-4));
+  EXPECT_LT(ok.phidot, 1.0);
+  EXPECT_THROW(flight.step(s, d, 10.0), dyn::PlanarIterationError);
+}
