@@ -309,6 +309,26 @@ void SeriesRun::at(double t) {
   if (galerkin_ && galerkin_->time() != t) galerkin_->advance_to(t);
 }
 
+namespace {
+
+// The station columns of a history row (aft, mid, forward) from either series, the Galerkin
+// solution or a closed-form snapshot: both answer u(x), y(x), P(x) and elongation().
+template <class Fields>
+void sample_stations(const Fields& f, double L2, HistoryRow& r) {
+  r.u_aft = f.u(-L2);
+  r.u_mid = f.u(0.0);
+  r.u_fwd = f.u(L2);
+  r.elongation = f.elongation();
+  r.y_aft = f.y(-L2);
+  r.y_mid = f.y(0.0);
+  r.y_fwd = f.y(L2);
+  r.P_aft = f.P(-L2);
+  r.P_mid = f.P(0.0);
+  r.P_fwd = f.P(L2);
+}
+
+}  // namespace
+
 HistoryRow SeriesRun::row(double t) {
   HistoryRow r{};
   r.t = t;
@@ -324,16 +344,7 @@ HistoryRow SeriesRun::row(double t) {
     r.Xdot = s.Xdot();
     r.Xddot = s.Xddot();
     r.thrust = s.thrust();
-    r.u_aft = s.u(-L2);
-    r.u_mid = s.u(0.0);
-    r.u_fwd = s.u(L2);
-    r.elongation = s.elongation();
-    r.y_aft = s.y(-L2);
-    r.y_mid = s.y(0.0);
-    r.y_fwd = s.y(L2);
-    r.P_aft = s.P(-L2);
-    r.P_mid = s.P(0.0);
-    r.P_fwd = s.P(L2);
+    sample_stations(s, L2, r);
     // As dyn::mass_centre: a centre within round-off of x = 0 is the geometric centre.
     const double x_c = s.centre_of_mass();
     r.x_cm = (std::abs(x_c) < dyn::kCentreRoundOff * s.problem().L ? 0.0 : x_c) - r.u_mid;
@@ -360,16 +371,7 @@ HistoryRow SeriesRun::row(double t) {
     r.X = a0 * (0.5 * t * t + b * t * t * t / 6.0) - 0.5 * g * t * t;
   }
   r.thrust = T;
-  r.u_aft = snap.u(-L2);
-  r.u_mid = snap.u(0.0);
-  r.u_fwd = snap.u(L2);
-  r.elongation = snap.elongation();
-  r.y_aft = snap.y(-L2);
-  r.y_mid = snap.y(0.0);
-  r.y_fwd = snap.y(L2);
-  r.P_aft = snap.P(-L2);
-  r.P_mid = snap.P(0.0);
-  r.P_fwd = snap.P(L2);
+  sample_stations(snap, L2, r);
   r.x_cm = -r.u_mid;  // the uniform body's centre of mass is at x = 0
   return r;
 }

@@ -72,6 +72,10 @@ double time_per_step(int elements, const Variant& v, long steps, int batches, st
 int main(int argc, char** argv) {
   const int elements = argc > 1 ? std::atoi(argv[1]) : 100;
   const long steps = argc > 2 ? std::atol(argv[2]) : 2000;
+  if (argc > 3 || elements < 2 || steps < 1) {
+    std::fprintf(stderr, "usage: %s [ELEMENTS >= 2 (default 100)] [STEPS >= 1 per batch (default 2000)]\n", argv[0]);
+    return 2;
+  }
   const Variant variants[] = {{"symmetric (terms off)", false, false},
                               {"Coriolis 2 m_F v y_xt", true, false},
                               {"follower end loads", false, true},

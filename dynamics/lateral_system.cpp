@@ -16,7 +16,6 @@ LateralSystem::LateralSystem(const fem::Body& body, fem::MassScheme scheme, int 
       loads_(loads),
       model_(model),
       quasi_static_(body, sm_.quadrature_x()),
-      KG_(sm_.assembler().zero_matrix()),
       P_q_(sm_.quadrature_x().size(), 0.0),
       P_e_(body.mesh().element_count(), 0.0),
       f_ext_(Eigen::VectorXd::Zero(size())),
@@ -90,7 +89,13 @@ void LateralSystem::add_flow_damping(double t) {
   // C_F = int 2 m_F v N N'^T dx with 2 m_F v = -2 Mdot(x) (docs/flow_terms.md Sec. 2-3): the
   // gas's Coriolis force in the bending bore, Paidoussis 1998 eq. 3.38 with the paper's
   // Mdot(x) of 4.1 (what burns forward of x flows aft through x).
-  quasi_static_.mass_flow(t, coriolis_q_);
+  // With model.pipe_flow the centrifugal term has just evaluated the same mass flow at the
+  // same points: take it rather than integrate the grain again.
+  if (pipe_flow_) {
+    std::copy(Mdot_q_.begin(), Mdot_q_.end(), coriolis_q_.begin());
+  } else {
+    quasi_static_.mass_flow(t, coriolis_q_);
+  }
   for (double& c : coriolis_q_) c = fluid::coriolis_slope_rate_coefficient(c);
   // Without the mass-rate term nothing else writes C: start from zero.
   if (!FieldSystem::has_damping()) fem::Assembler::clear(C_);

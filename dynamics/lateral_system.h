@@ -60,7 +60,6 @@ class LateralSystem final : public FieldSystem {
   const AxialSystem* axial_ = nullptr;
   const Eigen::VectorXd* u_axial_ = nullptr;
   fem::QuasiStaticAxialForce quasi_static_;
-  SparseMatrix KG_;
   std::vector<double> P_q_, P_e_;
   Eigen::VectorXd f_ext_;
   bool pipe_flow_;              // model.pipe_flow: the flow's centrifugal compression

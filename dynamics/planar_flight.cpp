@@ -4,48 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "numerics/gauss_legendre.h"
-
 namespace vmbeam::dyn {
-
-namespace {
-
-// The burn rate's moments R_k = int x^k dm/dt dx (k = 0, 1, 2) over the line (each smooth
-// piece of an element by the rule, as fem::Body::mass_moments) and the grains' concentrated
-// rates (a burning front or face).
-struct RateMoments {
-  double R0 = 0.0, R1 = 0.0, R2 = 0.0;
-};
-
-RateMoments rate_moments(const fem::Body& body, double t) {
-  const numerics::GaussRule& rule = numerics::gauss_legendre(8);
-  const fem::Mesh& mesh = body.mesh();
-  RateMoments r;
-  for (int e = 0; e < mesh.element_count(); ++e) {
-    fem::for_each_smooth_piece(body.element_grain(e), mesh.x[mesh.elements[e].n0], mesh.x[mesh.elements[e].n1], t,
-                               [&](double a, double b) {
-                                 for (int q = 0; q < rule.size(); ++q) {
-                                   const double x = a + 0.5 * (b - a) * (rule.points[q] + 1.0);
-                                   const double d = body.line_mass_rate(e, x, t) * rule.weights[q] * 0.5 * (b - a);
-                                   r.R0 += d;
-                                   r.R1 += d * x;
-                                   r.R2 += d * x * x;
-                                 }
-                               });
-  }
-  for (int s = 0; s < body.segment_count(); ++s) {
-    const fem::Grain& g = body.segment_grain(s);
-    for (int k = 0; k < g.point_rate_count(); ++k) {
-      const fem::PointRate p = g.point_rate(k, t);
-      r.R0 += p.rate;
-      r.R1 += p.rate * p.x;
-      r.R2 += p.rate * p.x * p.x;
-    }
-  }
-  return r;
-}
-
-}  // namespace
 
 void sin_cos_degrees(double degrees, double& s, double& c) {
   const double q = degrees / 90.0;
@@ -93,10 +52,10 @@ PlanarDrive PlanarFlight::drive(double t, const LoadState& loads) const {
   // aft), has the moment 2 phidot int (x - x_cm) Mdot dx about the centre of mass. By parts,
   // with dMdot/dx = dm/dt, Mdot(+L/2) = 0 and Mdot(x_N) = -int dm/dt (4.1), P.7a:
   // D = int (-dm/dt) [(x_N - x_cm)^2 - (x - x_cm)^2] dx, from the rate's moments alone.
-  const RateMoments r = rate_moments(body_, t);
+  const fem::Body::MassMoments r = body_.rate_moments(t);  // int x^k dm/dt dx, k = 0, 1, 2
   const double arm2 = d.arm * d.arm;
-  const double spread = r.R2 - 2.0 * x_cm * r.R1 + x_cm * x_cm * r.R0;  // int dm/dt (x - x_cm)^2
-  d.jet_damping = -(arm2 * r.R0 - spread);
+  const double spread = r.second - 2.0 * x_cm * r.first + x_cm * x_cm * r.mass;  // int dm/dt (x - x_cm)^2
+  d.jet_damping = -(arm2 * r.mass - spread);
   return d;
 }
 

@@ -92,20 +92,33 @@ Body::MassMoments Body::mass_moments(double t, int quadrature_points) const {
   return mm;
 }
 
-double Body::mass_rate(double t, int quadrature_points) const {
+double Body::mass_rate(double t, int quadrature_points) const { return rate_moments(t, quadrature_points).mass; }
+
+Body::MassMoments Body::rate_moments(double t, int quadrature_points) const {
   const numerics::GaussRule& rule = numerics::gauss_legendre(quadrature_points);
-  double rate = 0.0;
+  MassMoments r;
   for (int e = 0; e < mesh_.element_count(); ++e) {
     const double x0 = mesh_.x[mesh_.elements[e].n0];
     for_each_smooth_piece(element_grain(e), x0, mesh_.x[mesh_.elements[e].n1], t, [&](double a, double b) {
-      for (int q = 0; q < rule.size(); ++q)
-        rate += line_mass_rate(e, a + 0.5 * (b - a) * (rule.points[q] + 1.0), t) * rule.weights[q] * 0.5 * (b - a);
+      for (int q = 0; q < rule.size(); ++q) {
+        const double x = a + 0.5 * (b - a) * (rule.points[q] + 1.0);
+        const double d = line_mass_rate(e, x, t) * rule.weights[q] * 0.5 * (b - a);
+        r.mass += d;
+        r.first += d * x;
+        r.second += d * x * x;
+      }
     });
   }
   // A burning front's rate is concentrated at the front (fem::PointRate).
-  for (const auto& g : grains_)
-    for (int k = 0; k < g->point_rate_count(); ++k) rate += g->point_rate(k, t).rate;
-  return rate;
+  for (const auto& g : grains_) {
+    for (int k = 0; k < g->point_rate_count(); ++k) {
+      const PointRate p = g->point_rate(k, t);
+      r.mass += p.rate;
+      r.first += p.rate * p.x;
+      r.second += p.rate * p.x * p.x;
+    }
+  }
+  return r;
 }
 
 double Body::burnout_time() const {

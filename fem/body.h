@@ -66,6 +66,9 @@ class Body {
   /// front's), split as mass_moments (point masses are constant); minus the mass flow the
   /// burning grain sends to the nozzle (4.1 at x = -L/2).
   double mass_rate(double t, int quadrature_points = 8) const;
+  /// The moments of the mass rate, int x^k dm/dt dx (k = 0, 1, 2, in mass, first, second)
+  /// plus the grains' concentrated rates, split as mass_moments; `mass` is mass_rate(t).
+  MassMoments rate_moments(double t, int quadrature_points = 8) const;
   /// The time the last grain is exhausted.
   double burnout_time() const;
 

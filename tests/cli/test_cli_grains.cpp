@@ -13,39 +13,14 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
+#include "csv_column.h"
 
+using vmbeam::test::Csv;
+using vmbeam::test::read_csv;
 using vmbeam::test::run_vmbeam;
 using vmbeam::test::write_deck;
 
 namespace {
-
-// The columns and rows of a history.csv.
-struct Csv {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
-  std::size_t column(const std::string& n) const {
-    for (std::size_t k = 0; k < names.size(); ++k)
-      if (names[k] == n) return k;
-    ADD_FAILURE() << "no column " << n;
-    return 0;
-  }
-};
-
-Csv read_csv(const std::string& path) {
-  Csv c;
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::stringstream hs(line);
-  for (std::string f; std::getline(hs, f, ',');) c.names.push_back(f);
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::vector<double> row;
-    for (std::string f; std::getline(ss, f, ',');) row.push_back(std::stod(f));
-    c.rows.push_back(row);
-  }
-  return c;
-}
 
 std::string out_dir(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("vmbeam_grains_" + name)).string();
