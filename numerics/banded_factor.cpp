@@ -24,6 +24,18 @@ void dgbtrs_(const char* trans, const int* n, const int* kl, const int* ku, cons
 
 namespace vmbeam::numerics {
 
+namespace {
+
+// The split point of the kernels' twisted order for n rows and half-bandwidth kd (the middle
+// block is [split, split + kd)), or 0 (the natural order) when the matrix is too small for
+// two chains to pay.
+int twisted_split(int n, int kd) {
+  if (kd < 1 || n < 4 * kd + 8) return 0;
+  return (n - kd) / 2;
+}
+
+}  // namespace
+
 Band band_of(const Eigen::SparseMatrix<double>& pattern) {
   Band band;
   const int* outer = pattern.outerIndexPtr();
@@ -86,6 +98,8 @@ void BandedFactor::analyze(const Eigen::SparseMatrix<double>& pattern, Kind kind
     }
   }
   lapack_ = kernel == Kernel::lapack || kind_ == Kind::lu || kd > 4;
+  split_ = lapack_ ? 0 : twisted_split(n_, kind_ == Kind::tridiagonal ? 1 : ldab_ - 1);
+  split_used_ = 0;
   factored_ = false;
   clear_ = true;
 }
@@ -109,12 +123,13 @@ int BandedFactor::factorize(const Eigen::SparseMatrix<double>& A) {
   int info = 0;
   if (n_ == 0) return 0;
   if (!lapack_) {
-    switch (ldab_ - 1) {
-      case 0: info = kind_ == Kind::tridiagonal ? factor_tridiagonal() : factor_band<0>(); break;
-      case 1: info = factor_band<1>(); break;
-      case 2: info = factor_band<2>(); break;
-      case 3: info = factor_band<3>(); break;
-      case 4: info = factor_band<4>(); break;
+    info = factor_kernel(split_);
+    if (info != 0 && split_ > 0) {
+      // The twisted order's failed pivot is not LAPACK's (the first leading minor that is not
+      // positive definite): factor again in the natural order for that index. A matrix that
+      // factors there after all (a borderline pivot) is solved with that factor.
+      for (std::size_t k = 0; k < entries; ++k) ab[dst[k]] = a[src[k]];
+      info = factor_kernel(0);
     }
     if (info != 0) clear_ = true;
     factored_ = info == 0;
@@ -139,31 +154,110 @@ int BandedFactor::factorize(const Eigen::SparseMatrix<double>& A) {
   return info;
 }
 
-// L D L^T of a symmetric tridiagonal matrix, d in ab_[0, n), e in ab_[n, 2n - 1): on return
-// d holds D, e the subdiagonal of the unit L and inv_d_ the reciprocals of D (dpttrf's
-// recurrence, Golub & Van Loan Sec. 4.3.6). Returns k > 0 if the k-th pivot is not positive.
-int BandedFactor::factor_tridiagonal() {
+// The kernels factor in a twisted order (the twisted, "burn at both ends" factorization of a
+// tridiagonal matrix, Parlett & Dhillon, Linear Algebra Appl. 267, 1997; here for a band): the rows
+// [0, k) are eliminated downwards from the top, the rows [k + KD, n) upwards from the bottom,
+// and the KD rows in between last. Both outer sets touch only themselves and the middle
+// block (they are more than KD apart, so A has no entry between them), so the two
+// eliminations are independent chains that the processor overlaps: the factorization of a
+// narrow band is bound by the latency of one pivot's division and update feeding the next,
+// not by its arithmetic. It is L D L^T of P A P^T for the order [0, k), then n - 1 down to
+// k + KD, then [k, k + KD): P A P^T is positive definite with A, so its pivots are positive
+// and the factorization is backward stable as Cholesky's is for any symmetric permutation
+// (Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed., 2002, Ch. 10); no entry
+// falls outside the band. split = 0 factors in the
+// natural order (dpttrf's and dpbtf2's), which is what reports LAPACK's failed pivot.
+int BandedFactor::factor_kernel(int split) {
+  split_used_ = split;
+  if (kind_ == Kind::tridiagonal) return factor_tridiagonal(split);
+  switch (ldab_ - 1) {
+    case 0: return factor_band<0>(split);
+    case 1: return factor_band<1>(split);
+    case 2: return factor_band<2>(split);
+    case 3: return factor_band<3>(split);
+    case 4: return factor_band<4>(split);
+  }
+  throw std::logic_error("BandedFactor: no kernel for this bandwidth");
+}
+
+// L D L^T of a symmetric tridiagonal matrix, d in ab_[0, n), e in ab_[n, 2n - 1) (e_j =
+// a_{j+1,j}): on return d holds D, e the off-diagonal of the unit factor (l_{j+1,j} above the
+// split, u_{j,j+1} = l of the upward elimination below it) and inv_d_ the reciprocals of D
+// (dpttrf's recurrence, Golub & Van Loan Sec. 4.3.6, run from both ends). Returns k > 0 if
+// the pivot of row k - 1 is not positive.
+int BandedFactor::factor_tridiagonal(int split) {
   double* __restrict d = ab_.data();
   double* __restrict e = d + n_;
   double* __restrict inv = inv_d_.data();
-  for (int j = 0; j + 1 < n_; ++j) {
-    if (!(d[j] > 0.0)) return j + 1;
+  if (split == 0) {
+    for (int j = 0; j + 1 < n_; ++j) {
+      if (!(d[j] > 0.0)) return j + 1;
+      inv[j] = 1.0 / d[j];
+      const double l = e[j] * inv[j];
+      d[j + 1] -= l * e[j];
+      e[j] = l;
+    }
+    if (!(d[n_ - 1] > 0.0)) return n_;
+    inv[n_ - 1] = 1.0 / d[n_ - 1];
+    return 0;
+  }
+  // Top rows [0, split) downwards, bottom rows (split, n) upwards; both end on d[split].
+  const int bottom = n_ - 1 - split;
+  const int both = std::min(split, bottom);
+  bool ok = true;
+  auto down = [&](int j) {
+    ok &= d[j] > 0.0;
     inv[j] = 1.0 / d[j];
     const double l = e[j] * inv[j];
     d[j + 1] -= l * e[j];
     e[j] = l;
+  };
+  auto up = [&](int j) {
+    ok &= d[j] > 0.0;
+    inv[j] = 1.0 / d[j];
+    const double u = e[j - 1] * inv[j];
+    d[j - 1] -= u * e[j - 1];
+    e[j - 1] = u;
+  };
+  for (int s = 0; s < both; ++s) {
+    down(s);
+    up(n_ - 1 - s);
   }
-  if (!(d[n_ - 1] > 0.0)) return n_;
-  inv[n_ - 1] = 1.0 / d[n_ - 1];
+  for (int j = both; j < split; ++j) down(j);
+  for (int j = n_ - 1 - both; j > split; --j) up(j);
+  ok &= d[split] > 0.0;
+  if (!ok) return 1;  // some pivot failed: the caller refactors in the natural order
+  inv[split] = 1.0 / d[split];
   return 0;
 }
 
 void BandedFactor::solve_tridiagonal(double* __restrict x) const {
   const double* __restrict l = ab_.data() + n_;
   const double* __restrict inv = inv_d_.data();
-  for (int j = 1; j < n_; ++j) x[j] -= l[j - 1] * x[j - 1];
-  x[n_ - 1] *= inv[n_ - 1];
-  for (int j = n_ - 2; j >= 0; --j) x[j] = x[j] * inv[j] - l[j] * x[j + 1];
+  const int split = split_used_;
+  if (split == 0) {
+    for (int j = 1; j < n_; ++j) x[j] -= l[j - 1] * x[j - 1];
+    x[n_ - 1] *= inv[n_ - 1];
+    for (int j = n_ - 2; j >= 0; --j) x[j] = x[j] * inv[j] - l[j] * x[j + 1];
+    return;
+  }
+  const int bottom = n_ - 1 - split;
+  const int both = std::min(split, bottom);
+  // Forward: the unit factor's columns from both ends towards the split row.
+  for (int s = 0; s < both; ++s) {
+    x[s + 1] -= l[s] * x[s];
+    x[n_ - 2 - s] -= l[n_ - 2 - s] * x[n_ - 1 - s];
+  }
+  for (int j = both; j < split; ++j) x[j + 1] -= l[j] * x[j];
+  for (int j = n_ - 1 - both; j > split; --j) x[j - 1] -= l[j - 1] * x[j];
+  // D^-1 and the transposed factor, from the split row outwards.
+  x[split] *= inv[split];
+  for (int s = 1; s <= both; ++s) {
+    x[split - s] = x[split - s] * inv[split - s] - l[split - s] * x[split - s + 1];
+    x[split + s] = x[split + s] * inv[split + s] - l[split + s - 1] * x[split + s - 1];
+  }
+  for (int j = split - both - 1; j >= 0; --j) x[j] = x[j] * inv[j] - l[j] * x[j + 1];
+  for (int j = split + both + 1; j < n_; ++j) x[j] = x[j] * inv[j] - l[j - 1] * x[j - 1];
 }
 
 namespace {
@@ -185,60 +279,142 @@ inline void eliminate_column(double* col, double inv, int kn) {
   for (int r = 1; r <= m; ++r) col[r] = w[r] * inv;
 }
 
+// The same upwards: row j of the lower band, w_r = A(j, j - r) at ab[(j - r) ld + r],
+// A(j - c, j - r) -= w_r w_c / d_j for c <= r (at ab[(j - r) ld + r - c]), then u = w / d_j in
+// w's places. Rows j - KD .. j - 1 are all present (j >= KD).
+template <int KD>
+inline void eliminate_row(double* ab, int j, double inv) {
+  constexpr int ld = KD + 1;
+  double w[KD + 1];
+  for (int r = 1; r <= KD; ++r) w[r] = ab[static_cast<std::size_t>(j - r) * ld + r];
+  for (int c = 1; c <= KD; ++c) {
+    const double t = w[c] * inv;
+    for (int r = c; r <= KD; ++r) ab[static_cast<std::size_t>(j - r) * ld + (r - c)] -= w[r] * t;
+  }
+  for (int r = 1; r <= KD; ++r) ab[static_cast<std::size_t>(j - r) * ld + r] = w[r] * inv;
+}
+
 }  // namespace
 
-// Band L D L^T in LAPACK's lower band storage (d_j on the diagonal place, L's unit-diagonal
-// columns below it), column by column (Golub & Van Loan Alg. 4.1.2 restricted to the band, the
-// algorithm of dpbtf2 with D kept apart so that no square root or division is in the solves).
-// Returns k > 0 if the k-th pivot is not positive (the leading k x k minor is not positive
-// definite, as dpbtrf's info).
+// Band L D L^T in LAPACK's lower band storage (d_j on the diagonal place, the unit factor's
+// entries below it), column by column (Golub & Van Loan Alg. 4.1.2 restricted to the band,
+// the algorithm of dpbtf2 with D kept apart so that no square root or division is in the
+// solves), in the twisted order of factor_kernel: the top columns [0, split) downwards, the
+// bottom rows [split + KD, n) upwards (their multipliers u_{j-r,j} in the places of
+// a_{j,j-r}), then the KD middle columns restricted to the middle block. Natural order
+// (split = 0): returns k > 0 if the k-th pivot is not positive (the leading k x k minor is not
+// positive definite, as dpbtrf's info); twisted: 1 if any pivot is not positive.
 template <int KD>
-int BandedFactor::factor_band() {
+int BandedFactor::factor_band(int split) {
   constexpr int ld = KD + 1;
   double* ab = ab_.data();
   double* inv_d = inv_d_.data();
-  const int interior = std::max(n_ - KD, 0);
-  for (int j = 0; j < n_; ++j) {
-    double* col = ab + static_cast<std::size_t>(j) * ld;
-    if (!(col[0] > 0.0)) return j + 1;
-    const double inv = 1.0 / col[0];
-    inv_d[j] = inv;
-    if (j < interior) eliminate_column<KD, KD>(col, inv, KD);
-    else eliminate_column<KD, -1>(col, inv, n_ - 1 - j);
+  if (split == 0) {
+    const int interior = std::max(n_ - KD, 0);
+    for (int j = 0; j < n_; ++j) {
+      double* col = ab + static_cast<std::size_t>(j) * ld;
+      if (!(col[0] > 0.0)) return j + 1;
+      const double inv = 1.0 / col[0];
+      inv_d[j] = inv;
+      if (j < interior) eliminate_column<KD, KD>(col, inv, KD);
+      else eliminate_column<KD, -1>(col, inv, n_ - 1 - j);
+    }
+    return 0;
+  }
+  if constexpr (KD > 0) {
+    const int mid_end = split + KD;  // the middle block is [split, mid_end)
+    const int bottom = n_ - mid_end;
+    const int both = std::min(split, bottom);
+    bool ok = true;
+    auto down = [&](int j) {
+      double* col = ab + static_cast<std::size_t>(j) * ld;
+      ok &= col[0] > 0.0;
+      const double inv = 1.0 / col[0];
+      inv_d[j] = inv;
+      eliminate_column<KD, KD>(col, inv, KD);
+    };
+    auto up = [&](int j) {
+      const double pivot = ab[static_cast<std::size_t>(j) * ld];
+      ok &= pivot > 0.0;
+      const double inv = 1.0 / pivot;
+      inv_d[j] = inv;
+      eliminate_row<KD>(ab, j, inv);
+    };
+    for (int s = 0; s < both; ++s) {
+      down(s);
+      up(n_ - 1 - s);
+    }
+    for (int j = both; j < split; ++j) down(j);
+    for (int j = n_ - 1 - both; j >= mid_end; --j) up(j);
+    for (int j = split; j < mid_end; ++j) {
+      double* col = ab + static_cast<std::size_t>(j) * ld;
+      ok &= col[0] > 0.0;
+      const double inv = 1.0 / col[0];
+      inv_d[j] = inv;
+      eliminate_column<KD, -1>(col, inv, mid_end - 1 - j);
+    }
+    if (!ok) return 1;  // some pivot failed: the caller refactors in the natural order
   }
   return 0;
 }
 
-// L y = b forward (unit L, by columns), z = D^-1 y, L^T x = z backward (by rows of L^T).
+// L y = b forward (unit L, by columns), z = D^-1 y, L^T x = z backward (by rows of L^T), in
+// the order of the factorization: both outer parts towards the middle block, then outwards.
 template <int KD>
 void BandedFactor::solve_band(double* __restrict x) const {
   constexpr int ld = KD + 1;
   const double* __restrict ab = ab_.data();
   const double* __restrict inv_d = inv_d_.data();
-  const int interior = std::max(n_ - KD, 0);
-  for (int j = 0; j < interior; ++j) {
+  const int split = split_used_;
+  auto forward = [&](int j, int count) {  // column j of L, `count` rows below the diagonal
     const double* col = ab + static_cast<std::size_t>(j) * ld;
     const double xj = x[j];
-    for (int r = 1; r <= KD; ++r) x[j + r] -= col[r] * xj;
+    for (int r = 1; r <= count; ++r) x[j + r] -= col[r] * xj;
     x[j] = xj * inv_d[j];
-  }
-  for (int j = interior; j < n_; ++j) {
-    const double* col = ab + static_cast<std::size_t>(j) * ld;
-    const double xj = x[j];
-    for (int r = 1; r < n_ - j; ++r) x[j + r] -= col[r] * xj;
-    x[j] = xj * inv_d[j];
-  }
-  for (int j = n_ - 1; j >= interior; --j) {
+  };
+  auto backward = [&](int j, int count) {  // row j of L^T
     const double* col = ab + static_cast<std::size_t>(j) * ld;
     double sum = x[j];
-    for (int r = 1; r < n_ - j; ++r) sum -= col[r] * x[j + r];
+    for (int r = 1; r <= count; ++r) sum -= col[r] * x[j + r];
     x[j] = sum;
+  };
+  if (split == 0) {
+    const int interior = std::max(n_ - KD, 0);
+    for (int j = 0; j < interior; ++j) forward(j, KD);
+    for (int j = interior; j < n_; ++j) forward(j, n_ - 1 - j);
+    for (int j = n_ - 1; j >= interior; --j) backward(j, n_ - 1 - j);
+    for (int j = interior - 1; j >= 0; --j) backward(j, KD);
+    return;
   }
-  for (int j = interior - 1; j >= 0; --j) {
-    const double* col = ab + static_cast<std::size_t>(j) * ld;
-    double sum = x[j];
-    for (int r = 1; r <= KD; ++r) sum -= col[r] * x[j + r];
-    x[j] = sum;
+  if constexpr (KD > 0) {
+    // The bottom part's multipliers u_{j-r,j} sit at ab[(j - r) ld + r].
+    auto forward_up = [&](int j) {
+      const double xj = x[j];
+      for (int r = 1; r <= KD; ++r) x[j - r] -= ab[static_cast<std::size_t>(j - r) * ld + r] * xj;
+      x[j] = xj * inv_d[j];
+    };
+    auto backward_up = [&](int j) {
+      double sum = x[j];
+      for (int r = 1; r <= KD; ++r) sum -= ab[static_cast<std::size_t>(j - r) * ld + r] * x[j - r];
+      x[j] = sum;
+    };
+    const int mid_end = split + KD;
+    const int bottom = n_ - mid_end;
+    const int both = std::min(split, bottom);
+    for (int s = 0; s < both; ++s) {
+      forward(s, KD);
+      forward_up(n_ - 1 - s);
+    }
+    for (int j = both; j < split; ++j) forward(j, KD);
+    for (int j = n_ - 1 - both; j >= mid_end; --j) forward_up(j);
+    for (int j = split; j < mid_end; ++j) forward(j, mid_end - 1 - j);
+    for (int j = mid_end - 1; j >= split; --j) backward(j, mid_end - 1 - j);
+    for (int s = 1; s <= both; ++s) {
+      backward(split - s, KD);
+      backward_up(mid_end - 1 + s);
+    }
+    for (int j = split - both - 1; j >= 0; --j) backward(j, KD);
+    for (int j = mid_end + both; j < n_; ++j) backward_up(j);
   }
 }
 

@@ -29,6 +29,10 @@ Band band_of(const Eigen::SparseMatrix<double>& pattern);
 /// (L D L^T, no square roots, no divisions in the solves): Debian's reference BLAS makes each of
 /// dpbtf2's two calls per column (dscal, dsyr) and dpbtrs's dtbsv cost more than the
 /// arithmetic of a 3-wide band (docs/benchmark.md, "The linear solver and the banded floor").
+/// Above a few dozen rows they eliminate from both ends towards the middle (a twisted order,
+/// two independent dependency chains; banded_factor.cpp), since a narrow band's factorization
+/// is bound by one pivot's latency, not by its arithmetic; a failed pivot is still reported
+/// as LAPACK's (the first leading minor that is not positive definite).
 /// Kernel::lapack forces LAPACK for every kind. analyze() maps every entry of the pattern to
 /// its place in band storage once and sizes all storage; factorize() and solve() then
 /// allocate nothing (LAPACK's band routines take no workspace).
@@ -68,11 +72,12 @@ class BandedFactor {
   bool uses_lapack() const { return lapack_; }
 
  private:
+  int factor_kernel(int split);
   template <int KD>
-  int factor_band();
+  int factor_band(int split);
   template <int KD>
   void solve_band(double* __restrict x) const;
-  int factor_tridiagonal();
+  int factor_tridiagonal(int split);
   void solve_tridiagonal(double* __restrict x) const;
 
   Kind kind_ = Kind::cholesky;
@@ -84,6 +89,8 @@ class BandedFactor {
   std::vector<int> source_, target_;  // the entries with a place: value index -> ab_ index
   std::vector<int> ipiv_;      // lu's row interchanges
   std::vector<double> inv_d_;  // 1 / d_j of this file's L D L^T kernels
+  int split_ = 0;       // first middle row of the kernels' twisted order, 0: natural order
+  int split_used_ = 0;  // the order of the factor held now (a failed twisted one falls back)
   bool factored_ = false;
   bool lapack_ = true;
   bool clear_ = true;  // ab_ must be zeroed before the next refill (LU fill, or a failure)

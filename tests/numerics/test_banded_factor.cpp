@@ -62,11 +62,32 @@ TEST(NumericsBandedFactor, KernelsAgreeWithLapackAndDense) {
   }
 }
 
+// Every size from 1 to 90 rows, so that the kernels' twisted order (above a few dozen rows)
+// meets the natural one at its threshold and splits with equal and unequal halves: the
+// solution against the dense L L^T to 1e-14 relative, for half-bandwidths 1 to 4.
+TEST(NumericsBandedFactor, TwistedOrderAgreesWithDenseAtEverySize) {
+  for (int kd = 1; kd <= 4; ++kd) {
+    for (int n = 1; n <= 90; ++n) {
+      const SparseMatrix A = spd_band(n, kd, kd == 3);
+      BandedFactor f;
+      f.analyze(A, kd == 1 ? BandedFactor::Kind::tridiagonal : BandedFactor::Kind::cholesky);
+      ASSERT_FALSE(f.uses_lapack());
+      ASSERT_EQ(f.factorize(A), 0) << "kd " << kd << " n " << n;
+      const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+      Eigen::VectorXd x(n);
+      f.solve(b, x);
+      const Eigen::VectorXd z = Eigen::MatrixXd(A).llt().solve(b);
+      EXPECT_LT((x - z).norm() / z.norm(), 1e-14) << "kd " << kd << " n " << n;
+    }
+  }
+}
+
 // An indefinite band: the first non-positive pivot is reported (1-based), by both kernels.
 TEST(NumericsBandedFactor, IndefiniteBandReportsItsPivot) {
   for (int kd : {1, 3, 6}) {
     SparseMatrix A = spd_band(30, kd, false);
     A.coeffRef(17, 17) = -50.0;  // the leading minors up to 17 stay positive definite
+    A.coeffRef(25, 25) = -50.0;  // a second one in the half that a twisted order takes first
     for (auto kernel : {BandedFactor::Kernel::automatic, BandedFactor::Kernel::lapack}) {
       BandedFactor f;
       f.analyze(A, kd == 1 ? BandedFactor::Kind::tridiagonal : BandedFactor::Kind::cholesky, kernel);
