@@ -243,18 +243,27 @@ void BandedFactor::solve_tridiagonal(double* __restrict x) const {
   }
   const int bottom = n_ - 1 - split;
   const int both = std::min(split, bottom);
-  // Forward: the unit factor's columns from both ends towards the split row.
-  for (int s = 0; s < both; ++s) {
-    x[s + 1] -= l[s] * x[s];
-    x[n_ - 2 - s] -= l[n_ - 2 - s] * x[n_ - 1 - s];
+  // Forward: the unit factor's columns from both ends towards the split row. Each chain
+  // carries its last value in a register (a store and reload would add the store-forwarding
+  // latency to every link of the chain).
+  double top = x[0], end = x[n_ - 1];
+  for (int s = 0; s + 1 < both; ++s) {
+    top = x[s + 1] - l[s] * top;
+    x[s + 1] = top;
+    end = x[n_ - 2 - s] - l[n_ - 2 - s] * end;
+    x[n_ - 2 - s] = end;
   }
-  for (int j = both; j < split; ++j) x[j + 1] -= l[j] * x[j];
-  for (int j = n_ - 1 - both; j > split; --j) x[j - 1] -= l[j - 1] * x[j];
+  // The last links may meet at the split row: through memory.
+  for (int j = std::max(both - 1, 0); j < split; ++j) x[j + 1] -= l[j] * x[j];
+  for (int j = n_ - std::max(both, 1); j > split; --j) x[j - 1] -= l[j - 1] * x[j];
   // D^-1 and the transposed factor, from the split row outwards.
   x[split] *= inv[split];
+  top = end = x[split];
   for (int s = 1; s <= both; ++s) {
-    x[split - s] = x[split - s] * inv[split - s] - l[split - s] * x[split - s + 1];
-    x[split + s] = x[split + s] * inv[split + s] - l[split + s - 1] * x[split + s - 1];
+    top = x[split - s] * inv[split - s] - l[split - s] * top;
+    x[split - s] = top;
+    end = x[split + s] * inv[split + s] - l[split + s - 1] * end;
+    x[split + s] = end;
   }
   for (int j = split - both - 1; j >= 0; --j) x[j] = x[j] * inv[j] - l[j] * x[j + 1];
   for (int j = split + both + 1; j < n_; ++j) x[j] = x[j] * inv[j] - l[j - 1] * x[j - 1];
@@ -401,17 +410,56 @@ void BandedFactor::solve_band(double* __restrict x) const {
     const int mid_end = split + KD;
     const int bottom = n_ - mid_end;
     const int both = std::min(split, bottom);
-    for (int s = 0; s < both; ++s) {
-      forward(s, KD);
-      forward_up(n_ - 1 - s);
+    // Forward, both ends towards the middle block. While neither chain reaches the middle
+    // rows, each carries the KD values it is still updating in registers (a store and reload
+    // would add the store-forwarding latency to every link of the chain): a[r] is x[j + r]
+    // of the top chain's column j, c[r] x[j - r] of the bottom chain's row j.
+    const int windowed = std::max(both - KD, 0);
+    double a[KD], c[KD];
+    for (int r = 0; r < KD; ++r) {
+      a[r] = x[r];
+      c[r] = x[n_ - 1 - r];
     }
-    for (int j = both; j < split; ++j) forward(j, KD);
-    for (int j = n_ - 1 - both; j >= mid_end; --j) forward_up(j);
+    for (int s = 0; s < windowed; ++s) {
+      const double* col = ab + static_cast<std::size_t>(s) * ld;
+      const double xt = a[0];
+      for (int r = 1; r < KD; ++r) a[r - 1] = a[r] - col[r] * xt;
+      a[KD - 1] = x[s + KD] - col[KD] * xt;
+      x[s] = xt * inv_d[s];
+      const int j = n_ - 1 - s;
+      const double xb = c[0];
+      for (int r = 1; r < KD; ++r) c[r - 1] = c[r] - ab[static_cast<std::size_t>(j - r) * ld + r] * xb;
+      c[KD - 1] = x[j - KD] - ab[static_cast<std::size_t>(j - KD) * ld + KD] * xb;
+      x[j] = xb * inv_d[j];
+    }
+    for (int r = 0; r < KD; ++r) {
+      x[windowed + r] = a[r];
+      x[n_ - 1 - windowed - r] = c[r];
+    }
+    for (int j = windowed; j < split; ++j) forward(j, KD);
+    for (int j = n_ - 1 - windowed; j >= mid_end; --j) forward_up(j);
     for (int j = split; j < mid_end; ++j) forward(j, mid_end - 1 - j);
     for (int j = mid_end - 1; j >= split; --j) backward(j, mid_end - 1 - j);
+    // Backward, from the middle block outwards: a[r] is the final x[j + 1 + r] of the top
+    // chain's row j, c[r] the final x[j - 1 - r] of the bottom chain's row j.
+    for (int r = 0; r < KD; ++r) {
+      a[r] = x[split + r];
+      c[r] = x[mid_end - 1 - r];
+    }
     for (int s = 1; s <= both; ++s) {
-      backward(split - s, KD);
-      backward_up(mid_end - 1 + s);
+      const int i = split - s;
+      const double* col = ab + static_cast<std::size_t>(i) * ld;
+      double st = x[i];
+      for (int r = KD; r >= 1; --r) st -= col[r] * a[r - 1];  // the newest value last
+      for (int r = KD - 1; r >= 1; --r) a[r] = a[r - 1];
+      a[0] = st;
+      x[i] = st;
+      const int j = mid_end - 1 + s;
+      double sb = x[j];
+      for (int r = KD; r >= 1; --r) sb -= ab[static_cast<std::size_t>(j - r) * ld + r] * c[r - 1];
+      for (int r = KD - 1; r >= 1; --r) c[r] = c[r - 1];
+      c[0] = sb;
+      x[j] = sb;
     }
     for (int j = split - both - 1; j >= 0; --j) backward(j, KD);
     for (int j = mid_end + both; j < n_; ++j) backward_up(j);
