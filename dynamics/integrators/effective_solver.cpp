@@ -118,6 +118,12 @@ void EffectiveSolver::analyze(const SparseMatrix& pattern, bool symmetric) {
       }
     }
   }
+  pair_p_.clear();
+  pair_q_.clear();
+  for (const MirrorPair& pq : pairs_) {
+    pair_p_.push_back(pq.p);
+    pair_q_.push_back(pq.q);
+  }
   all_diagonals_ = true;
   for (MirrorPair& pq : pairs_) {
     const auto [i, j] = row_col(pq.p);
@@ -202,8 +208,19 @@ void EffectiveSolver::set_matrix(double c_m, const SparseMatrix& M, double c_c,
 bool EffectiveSolver::symmetric() const {
   const double* __restrict s = S_.valuePtr();
   const double tol2 = options_.symmetry_tolerance * options_.symmetry_tolerance;
+  // A symmetric assembly gives mirror entries the same sums in the same order, so they are
+  // usually equal to the last bit: that is checked first, in a third of the work of the
+  // tolerance test (two loads per pair instead of four, no arithmetic), which runs only if
+  // some pair differs.
+  bool differ = false;
+  const std::size_t pair_count = pair_p_.size();
+  const int* __restrict pp = pair_p_.data();
+  const int* __restrict pq = pair_q_.data();
+  for (std::size_t k = 0; k < pair_count; ++k) differ |= s[pp[k]] != s[pq[k]];
   bool fail = false;
-  if (all_diagonals_) {
+  if (!differ) {
+    // Equal pairs pass whatever the tolerance (NaN pairs differ and are judged below).
+  } else if (all_diagonals_) {
     const std::size_t count = pairs_.size();
     const MirrorPair* __restrict pairs = pairs_.data();
     for (std::size_t k = 0; k < count; ++k) {

@@ -176,6 +176,7 @@ class EffectiveSolver {
     int dp, dq;  // value positions of (i, i) and (j, j), or -1
   };
   std::vector<MirrorPair> pairs_;   // every mirrored off-diagonal pair once
+  std::vector<int> pair_p_, pair_q_;  // the same positions apart, for the exact-equality pass
   std::vector<int> unmirrored_;     // off-diagonal entries whose mirror is not in the pattern
   std::vector<int> diagonal_;       // value position of (j, j) for each column j, or -1
   double coefficients_[3] = {0.0, 0.0, 0.0};

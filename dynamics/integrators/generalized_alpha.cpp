@@ -98,7 +98,8 @@ void GeneralizedAlpha::initialize(double t0, const Eigen::VectorXd& u0, const Ei
   rhs_.setZero(n);
   x_.setZero(n);
   const SparseMatrix& M = system_.mass();
-  solver_.analyze(M, system_.symmetric());
+  symmetric_ = system_.symmetric();
+  solver_.analyze(M, symmetric_);
   // M_0 a_0 = f_0 - C_0 v_0 - K_0 u_0 (f_0 - g(u_0, v_0) for a state-dependent system): M is
   // positive definite even for a free-free body.
   rhs_ = system_.force();
@@ -146,8 +147,15 @@ void GeneralizedAlpha::step(double& t, double dt) {
   rhs_ = system_.force();
   // An undamped system (has_damping() false) skips the zero values of C.
   const bool damped = system_.has_damping();
-  if (damped) subtract_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
-  else subtract_product(system_.stiffness(), u_, rhs_);
+  if (symmetric_) {
+    // Rows as columns: one dot product per row instead of a chain of updates of each y_i.
+    if (damped) subtract_symmetric_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
+    else subtract_symmetric_product(system_.stiffness(), u_, rhs_);
+  } else if (damped) {
+    subtract_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
+  } else {
+    subtract_product(system_.stiffness(), u_, rhs_);
+  }
   solver_.set_matrix(1.0, system_.mass(), damped ? c_c : 0.0, system_.damping(), c_k, system_.stiffness());
   solver_.solve(rhs_, x_);
   u_ += c_k * x_;

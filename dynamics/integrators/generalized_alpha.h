@@ -93,6 +93,7 @@ class GeneralizedAlpha final : public Integrator {
   double omega_crit_;  // critical omega*dt; +infinity if unconditionally stable
   EffectiveSolver solver_;
   StateDependentSystem* nonlinear_;  // the system, if its matrices depend on the state
+  bool symmetric_ = true;  // the system declares M, C, K symmetric (read at initialize)
   Eigen::VectorXd b_, w_, rhs_, x_;
 };
 

@@ -90,6 +90,55 @@ void subtract_product(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::Ve
   }
 }
 
+namespace {
+
+// Sum over column j of A of a_kj x_k: contiguous rows (every column of a chain's band) without
+// index loads.
+inline double column_dot(const int* __restrict inner, const double* __restrict a, int begin, int end,
+                         const double* __restrict xs) {
+  double sum = 0.0;
+  const int first = inner[begin];
+  if (inner[end - 1] - first == end - 1 - begin) {
+    const double* __restrict xx = xs + first;
+    const double* __restrict aa = a + begin;
+    for (int t = 0; t < end - begin; ++t) sum += aa[t] * xx[t];
+  } else {
+    for (int k = begin; k < end; ++k) sum += a[k] * xs[inner[k]];
+  }
+  return sum;
+}
+
+}  // namespace
+
+void subtract_symmetric_product(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+  const int* __restrict outer = A.outerIndexPtr();
+  const int* __restrict inner = A.innerIndexPtr();
+  const double* __restrict a = A.valuePtr();
+  const double* __restrict xs = x.data();
+  double* __restrict ys = y.data();
+  const int n = static_cast<int>(A.cols());
+  for (int j = 0; j < n; ++j) {
+    const int begin = outer[j], end = outer[j + 1];
+    if (begin != end) ys[j] -= column_dot(inner, a, begin, end, xs);
+  }
+}
+
+void subtract_symmetric_products(const SparseMatrix& A, const Eigen::VectorXd& x, const SparseMatrix& B,
+                                 const Eigen::VectorXd& z, Eigen::VectorXd& y) {
+  const int* __restrict outer = A.outerIndexPtr();
+  const int* __restrict inner = A.innerIndexPtr();
+  const double* __restrict a = A.valuePtr();
+  const double* __restrict b = B.valuePtr();
+  const double* __restrict xs = x.data();
+  const double* __restrict zs = z.data();
+  double* __restrict ys = y.data();
+  const int n = static_cast<int>(A.cols());
+  for (int j = 0; j < n; ++j) {
+    const int begin = outer[j], end = outer[j + 1];
+    if (begin != end) ys[j] -= column_dot(inner, a, begin, end, xs) + column_dot(inner, b, begin, end, zs);
+  }
+}
+
 double quadratic_form(const SparseMatrix& A, const Eigen::VectorXd& x) {
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();

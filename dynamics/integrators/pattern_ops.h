@@ -23,6 +23,17 @@ void subtract_products(const SparseMatrix& A, const Eigen::VectorXd& x, const Sp
 /// y -= A x (y must not alias x).
 void subtract_product(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y);
 
+/// y -= A x for a symmetric A, by rows: row j is read as the stored column j, so each y_j is
+/// one dot product over contiguous values (no read-modify-write chain through y). The result
+/// differs from subtract_product's by the order of the sums only (round-off) when A's values
+/// are symmetric; for a non-symmetric A it is A^T x, so only a system that declares itself
+/// symmetric may use it.
+void subtract_symmetric_product(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y);
+
+/// y -= A x + B z for symmetric A and B, by rows as subtract_symmetric_product.
+void subtract_symmetric_products(const SparseMatrix& A, const Eigen::VectorXd& x, const SparseMatrix& B,
+                                 const Eigen::VectorXd& z, Eigen::VectorXd& y);
+
 /// x' A x, without a work vector.
 double quadratic_form(const SparseMatrix& A, const Eigen::VectorXd& x);
 
