@@ -127,10 +127,18 @@ void GeneralizedAlpha::step(double& t, double dt) {
   const double gamma = c_.gamma;
   // b_{n+1} = c1 a_{n+1} + w with w = (alpha_f a_n - alpha_m b_n)/(1 - alpha_m).
   const double c1 = (1.0 - af) / (1.0 - am);
-  w_ = (af * a_ - am * b_) / (1.0 - am);
-  // Newmark (1959) predictors: everything but the c1 a_{n+1} part of b_{n+1}.
-  u_ += dt * v_ + (dt * dt) * ((0.5 - beta) * b_ + beta * w_);
-  v_ += dt * ((1.0 - gamma) * b_ + gamma * w_);
+  // Newmark's own members (alpha_m = alpha_f = 0) have b = a and w = 0: their passes over w
+  // are skipped (the same values: the terms skipped are exact zeros).
+  const bool plain = am == 0.0 && af == 0.0 && nonlinear_ == nullptr;
+  if (plain) {
+    u_ += dt * v_ + (dt * dt) * ((0.5 - beta) * a_);
+    v_ += dt * ((1.0 - gamma) * a_);
+  } else {
+    w_ = (af * a_ - am * b_) / (1.0 - am);
+    // Newmark (1959) predictors: everything but the c1 a_{n+1} part of b_{n+1}.
+    u_ += dt * v_ + (dt * dt) * ((0.5 - beta) * b_ + beta * w_);
+    v_ += dt * ((1.0 - gamma) * b_ + gamma * w_);
+  }
   const double t_new = t_ + dt;
   const double c_c = gamma * dt * c1;
   const double c_k = beta * dt * dt * c1;
@@ -160,7 +168,8 @@ void GeneralizedAlpha::step(double& t, double dt) {
   solver_.solve(rhs_, x_);
   u_ += c_k * x_;
   v_ += c_c * x_;
-  b_ = c1 * x_ + w_;
+  if (plain) b_ = x_;
+  else b_ = c1 * x_ + w_;
   a_.swap(x_);
   t_ = t_new;
   t = t_;
