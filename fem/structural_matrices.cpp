@@ -63,7 +63,11 @@ void StructuralMatrices::precompute_fast_paths() {
     unit_geometric_.resize(static_cast<std::size_t>(mesh.element_count()) * nd * nd);
     const std::vector<double> ones(nq, 1.0);
     for (int e = 0; e < mesh.element_count(); ++e) {
-      const Mat6 g = field_matrix(field(), Mat2::Zero(), tables_.beam_geometric(ones.data(), mesh.element_length(e)));
+      // Symmetric to the last bit (the table's quadrature sums are not: their products are
+      // rounded in another order), so that every K from these has exactly symmetric mirror
+      // entries and passes the effective solver's exact-equality check at once.
+      const Mat6 g0 = field_matrix(field(), Mat2::Zero(), tables_.beam_geometric(ones.data(), mesh.element_length(e)));
+      const Mat6 g = 0.5 * (g0 + g0.transpose());
       for (int b = 0; b < nd; ++b)
         for (int a = 0; a < nd; ++a) unit_geometric_[(static_cast<std::size_t>(e) * nd + b) * nd + a] = g(a, b);
     }

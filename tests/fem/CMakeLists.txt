@@ -40,3 +40,8 @@ vmbeam_add_test(fem_port_grain_tests LABEL verification
 vmbeam_add_test(fem_follower_modes_tests LABEL verification
   SOURCES test_follower_modes.cpp
   LIBS vmbeam_app nlohmann_json::nlohmann_json)
+# The assembled M, K and K_G mirror exactly (the effective solver's symmetry check relies on it
+# for speed, not for correctness).
+vmbeam_add_test(fem_exact_symmetry_tests LABEL unit
+  SOURCES test_exact_symmetry.cpp
+  LIBS vmbeam_fem)
