@@ -205,19 +205,20 @@ int BandedFactor::factor_tridiagonal(int split) {
   const int bottom = n_ - 1 - split;
   const int both = std::min(split, bottom);
   bool ok = true;
+  // The pivot chain d_{j+1} -= e_j^2 / d_j divides directly (as the band's eliminate_column).
   auto down = [&](int j) {
     ok &= d[j] > 0.0;
     inv[j] = 1.0 / d[j];
-    const double l = e[j] * inv[j];
-    d[j + 1] -= l * e[j];
-    e[j] = l;
+    const double ej = e[j];
+    d[j + 1] -= (ej * ej) / d[j];
+    e[j] = ej * inv[j];
   };
   auto up = [&](int j) {
     ok &= d[j] > 0.0;
     inv[j] = 1.0 / d[j];
-    const double u = e[j - 1] * inv[j];
-    d[j - 1] -= u * e[j - 1];
-    e[j - 1] = u;
+    const double ej = e[j - 1];
+    d[j - 1] -= (ej * ej) / d[j];
+    e[j - 1] = ej * inv[j];
   };
   for (int s = 0; s < both; ++s) {
     down(s);
@@ -274,8 +275,12 @@ namespace {
 // One column j of the band L D L^T (right-looking, as dpbtf2 but without the square roots):
 // w = A(j+1 : j+kn, j) as updated so far, A(j+1+r, j+1+c) -= w_r w_c / d_j for c <= r, then
 // l = w / d_j. Columns are KD + 1 apart in ab; kn < KD only in the last KD columns.
+// The next pivot, a_{j+1,j+1} -= w_1^2 / d_j, is divided directly rather than multiplied by
+// the reciprocal: it is the one update on the chain from pivot to pivot, and a division there
+// is one operation shorter (the reciprocal for the other multipliers runs beside it).
 template <int KD, int KN>
-inline void eliminate_column(double* col, double inv, int kn) {
+inline void eliminate_column(double* col, double d, double inv, int kn) {
+  if constexpr (KD == 0) return;  // a diagonal matrix: nothing below the pivots
   constexpr int ld = KD + 1;
   const int m = KN >= 0 ? KN : kn;  // KN >= 0: a compile-time count, the loops unroll
   double w[KD + 1];
@@ -283,7 +288,9 @@ inline void eliminate_column(double* col, double inv, int kn) {
   for (int c = 1; c <= m; ++c) {
     double* target = col + static_cast<std::size_t>(c) * ld;  // (j + c, j + c) on
     const double t = w[c] * inv;
-    for (int r = c; r <= m; ++r) target[r - c] -= w[r] * t;
+    if (c == 1) target[0] -= (w[1] * w[1]) / d;
+    else target[0] -= w[c] * t;
+    for (int r = c + 1; r <= m; ++r) target[r - c] -= w[r] * t;
   }
   for (int r = 1; r <= m; ++r) col[r] = w[r] * inv;
 }
@@ -292,13 +299,15 @@ inline void eliminate_column(double* col, double inv, int kn) {
 // A(j - c, j - r) -= w_r w_c / d_j for c <= r (at ab[(j - r) ld + r - c]), then u = w / d_j in
 // w's places. Rows j - KD .. j - 1 are all present (j >= KD).
 template <int KD>
-inline void eliminate_row(double* ab, int j, double inv) {
+inline void eliminate_row(double* ab, int j, double d, double inv) {
   constexpr int ld = KD + 1;
   double w[KD + 1];
   for (int r = 1; r <= KD; ++r) w[r] = ab[static_cast<std::size_t>(j - r) * ld + r];
   for (int c = 1; c <= KD; ++c) {
     const double t = w[c] * inv;
-    for (int r = c; r <= KD; ++r) ab[static_cast<std::size_t>(j - r) * ld + (r - c)] -= w[r] * t;
+    const double diagonal = c == 1 ? (w[1] * w[1]) / d : w[c] * t;  // as eliminate_column
+    ab[static_cast<std::size_t>(j - c) * ld] -= diagonal;
+    for (int r = c + 1; r <= KD; ++r) ab[static_cast<std::size_t>(j - r) * ld + (r - c)] -= w[r] * t;
   }
   for (int r = 1; r <= KD; ++r) ab[static_cast<std::size_t>(j - r) * ld + r] = w[r] * inv;
 }
@@ -325,8 +334,8 @@ int BandedFactor::factor_band(int split) {
       if (!(col[0] > 0.0)) return j + 1;
       const double inv = 1.0 / col[0];
       inv_d[j] = inv;
-      if (j < interior) eliminate_column<KD, KD>(col, inv, KD);
-      else eliminate_column<KD, -1>(col, inv, n_ - 1 - j);
+      if (j < interior) eliminate_column<KD, KD>(col, col[0], inv, KD);
+      else eliminate_column<KD, -1>(col, col[0], inv, n_ - 1 - j);
     }
     return 0;
   }
@@ -340,14 +349,14 @@ int BandedFactor::factor_band(int split) {
       ok &= col[0] > 0.0;
       const double inv = 1.0 / col[0];
       inv_d[j] = inv;
-      eliminate_column<KD, KD>(col, inv, KD);
+      eliminate_column<KD, KD>(col, col[0], inv, KD);
     };
     auto up = [&](int j) {
       const double pivot = ab[static_cast<std::size_t>(j) * ld];
       ok &= pivot > 0.0;
       const double inv = 1.0 / pivot;
       inv_d[j] = inv;
-      eliminate_row<KD>(ab, j, inv);
+      eliminate_row<KD>(ab, j, pivot, inv);
     };
     for (int s = 0; s < both; ++s) {
       down(s);
@@ -360,7 +369,7 @@ int BandedFactor::factor_band(int split) {
       ok &= col[0] > 0.0;
       const double inv = 1.0 / col[0];
       inv_d[j] = inv;
-      eliminate_column<KD, -1>(col, inv, mid_end - 1 - j);
+      eliminate_column<KD, -1>(col, col[0], inv, mid_end - 1 - j);
     }
     if (!ok) return 1;  // some pivot failed: the caller refactors in the natural order
   }
