@@ -90,8 +90,9 @@ void EffectiveSolver::analyze(const SparseMatrix& pattern, bool symmetric) {
     throw std::invalid_argument(
         "EffectiveSolver::analyze: the pattern must be square and compressed");
   }
-  S_ = pattern;  // the only copy of the pattern, made once
-  factored_values_.setZero(S_.nonZeros());
+  S_ = pattern;  // the working copies of the pattern, made once
+  F_ = pattern;
+  s_stale_ = false;
   const Eigen::Index n = S_.rows();
   // Where each entry's mirror image lives, so that set_matrix checks symmetry in one pass.
   const int* outer = S_.outerIndexPtr();
@@ -166,6 +167,7 @@ void EffectiveSolver::set_matrix(double c_m, const SparseMatrix& M, double c_c,
   }
   const Eigen::Index nnz = S_.nonZeros();
   double* s = S_.valuePtr();
+  s_stale_ = false;
   const double* m = M.valuePtr();
   const double* c = C.valuePtr();
   const double* k = K.valuePtr();
@@ -189,7 +191,7 @@ void EffectiveSolver::set_matrix(double c_m, const SparseMatrix& M, double c_c,
   // its factor for a direct solve, anything else goes through PCG or a refactorization.
   differs_from_factor_ = !factored_;
   if (factored_) {
-    const double* f = factored_values_.data();
+    const double* f = F_.valuePtr();
     for (Eigen::Index i = 0; i < nnz; ++i) {
       if (s[i] != f[i]) {
         differs_from_factor_ = true;
@@ -323,7 +325,10 @@ void EffectiveSolver::refactor() {
             ", c_c = " + numerics::number_text(coefficients_[1]) +
             ", c_k = " + numerics::number_text(coefficients_[2]) + ")");
   }
-  factored_values_ = Eigen::Map<const Eigen::VectorXd>(S_.valuePtr(), S_.nonZeros());
+  // The factored values are kept by swapping the two matrices' storage (no copy): S_ is
+  // rewritten whole by the next set_matrix().
+  S_.swap(F_);
+  s_stale_ = true;
   for (int i = 0; i < 3; ++i) factored_coefficients_[i] = coefficients_[i];
   factored_ = true;
   differs_from_factor_ = false;

@@ -136,7 +136,7 @@ class EffectiveSolver {
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x);
 
   /// The effective matrix of the last set_matrix() (full symmetric storage).
-  const SparseMatrix& matrix() const { return S_; }
+  const SparseMatrix& matrix() const { return s_stale_ ? F_ : S_; }
   /// Work counters.
   const SolverStats& stats() const { return stats_; }
   /// Zeroes the work counters.
@@ -169,8 +169,9 @@ class EffectiveSolver {
   std::unique_ptr<LinearSolver> factor_;
   bool check_symmetry_ = true;  // the backend reads one triangle of S
   bool all_diagonals_ = true;   // every mirrored pair's two diagonal entries are stored
-  SparseMatrix S_;                   // current effective matrix, shared pattern
-  Eigen::VectorXd factored_values_;  // values of S at the last factorization
+  SparseMatrix S_;  // the effective matrix of the last set_matrix(), shared pattern
+  SparseMatrix F_;  // the values of S at the last factorization (same pattern)
+  bool s_stale_ = false;  // S_ holds old values after a factorization swapped it with F_
   struct MirrorPair {
     int p, q;  // value positions of (i, j), i < j, and of its mirror (j, i)
     int dp, dq;  // value positions of (i, i) and (j, j), or -1
