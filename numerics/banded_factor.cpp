@@ -183,8 +183,9 @@ int BandedFactor::factor_kernel(int split) {
 // L D L^T of a symmetric tridiagonal matrix, d in ab_[0, n), e in ab_[n, 2n - 1) (e_j =
 // a_{j+1,j}): on return d holds D, e the off-diagonal of the unit factor (l_{j+1,j} above the
 // split, u_{j,j+1} = l of the upward elimination below it) and inv_d_ the reciprocals of D
-// (dpttrf's recurrence, Golub & Van Loan Sec. 4.3.6, run from both ends). Returns k > 0 if
-// the pivot of row k - 1 is not positive.
+// (dpttrf's recurrence, Golub & Van Loan Sec. 4.3.6, run from both ends). Natural order
+// (split = 0): returns k > 0 if the k-th pivot is not positive, as dpttrf's info; twisted: 1 if
+// any pivot is not positive.
 int BandedFactor::factor_tridiagonal(int split) {
   double* __restrict d = ab_.data();
   double* __restrict e = d + n_;
