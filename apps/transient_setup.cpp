@@ -92,10 +92,11 @@ TransientSetup::TransientSetup(const Deck& deck)
       // The run keys are checked before anything is built, so a bad deck fails fast.
       body_((validate_run_keys(deck), build_body(deck))),
       loads_(body_, flow_model(deck)),
-      axial_(body_, mass_scheme(deck), deck.mesh.quadrature_points, loads_, deck.model.mass_rate_term),
+      line_mass_(std::make_shared<fem::LineMassSampler>(body_, deck.mesh.quadrature_points)),
+      axial_(body_, mass_scheme(deck), deck.mesh.quadrature_points, loads_, deck.model.mass_rate_term, line_mass_),
       lateral_(body_, mass_scheme(deck), deck.mesh.quadrature_points, loads_,
                lateral_force_model(deck),
-               deck.model.mass_rate_term),
+               deck.model.mass_rate_term, line_mass_),
       options_(transient_options(deck)),
       y0_(initial_lateral_shape(lateral_, deck.initial.lateral_mode, deck.initial.lateral_amplitude)) {}
 

@@ -33,6 +33,9 @@ class TransientSetup {
   const Deck& deck_;
   fem::Body body_;
   dyn::RocketLoads loads_;
+  // The line mass at the Gauss points, shared by both fields: a grain that is not
+  // separable in time is evaluated once per step instead of once per field.
+  std::shared_ptr<fem::LineMassSampler> line_mass_;
   dyn::AxialSystem axial_;
   dyn::LateralSystem lateral_;
   dyn::TransientOptions options_;

@@ -99,10 +99,13 @@ struct Port {
 struct Model {
   Model(fem::Body b, fluid::FlowModel flow)
       : body(std::move(b)), loads(body, std::move(flow)),
-        axial(body, fem::MassScheme::consistent, kQuadraturePoints, loads, false),
-        lateral(body, fem::MassScheme::consistent, kQuadraturePoints, loads, dyn::LateralForceModel{}, false) {}
+        line_mass(std::make_shared<fem::LineMassSampler>(body, kQuadraturePoints)),
+        axial(body, fem::MassScheme::consistent, kQuadraturePoints, loads, false, line_mass),
+        lateral(body, fem::MassScheme::consistent, kQuadraturePoints, loads, dyn::LateralForceModel{}, false,
+                line_mass) {}
   fem::Body body;
   dyn::RocketLoads loads;
+  std::shared_ptr<fem::LineMassSampler> line_mass;  // shared by both fields, as the deck's set-up does
   dyn::AxialSystem axial;
   dyn::LateralSystem lateral;
 };
@@ -191,11 +194,22 @@ int main(int argc, char** argv) {
   double seconds = 1.0;
   app.add_option("--sizes", sizes, "element counts");
   app.add_option("--seconds", seconds, "timed wall time per case");
+  std::vector<std::string> only;
+  app.add_option("--grains", only,
+                 "time only these cases (uniform, tapered, tapered-one, table, end-burner, port); the "
+                 "uniform grain is always timed, for the ratio");
+  // Shell-friendly case names, checked before anything runs.
+  const std::vector<std::string> known{"uniform", "tapered", "tapered-one", "table", "end-burner", "port"};
+  app.callback([&] {
+    for (const std::string& g : only)
+      if (std::find(known.begin(), known.end(), g) == known.end())
+        throw CLI::ValidationError("--grains", "unknown case '" + g + "'");
+  });
+  auto selected = [&](const char* key) { return only.empty() || std::find(only.begin(), only.end(), key) != only.end(); };
   CLI11_PARSE(app, argc, argv);
   std::printf("%9s  %-22s %10s %10s %10s %8s %10s %9s %7s\n", "elements", "grain", "us/step", "axial us",
               "lateral us", "ratio", "cpu us", "cpu ratio", "allocs");
   for (int n : sizes) {
-    const Port port(n);
     Model uniform(Uniform::body(n), Uniform::flow());
     const Result u = time_steps(uniform, 0.0, seconds);
     std::printf("%9d  %-22s %10.2f %10.2f %10.2f %8s %10.2f %9s %7ld\n", n, "uniform (paper)", u.us_per_step,
@@ -214,7 +228,9 @@ int main(int argc, char** argv) {
                                           -50.0, 50.0),
         std::make_shared<fem::EndBurnerGrain>(-50.0, 50.0, 0.011, fem::BurnFace::aft, 50.0)};
     const char* names[] = {"tapered (reference)", "tapered, one burnout", "table", "end-burner"};
+    const char* keys[] = {"tapered", "tapered-one", "table", "end-burner"};
     for (std::size_t i = 0; i < std::size(kinds); ++i) {
+      if (!selected(keys[i])) continue;
       Model m(fem::Body(fem::make_mesh({{kLength, n, 1.0}}), {{kE, kArea, kI, 0.001}}, {kinds[i]}, {}),
               Uniform::flow());
       const Result p = time_steps(m, 0.0, seconds);
@@ -222,6 +238,8 @@ int main(int argc, char** argv) {
                   p.us_axial, p.us_lateral, p.us_per_step / u.us_per_step, p.cpu_us_per_step,
                   p.cpu_us_per_step / u.cpu_us_per_step, p.allocations);
     }
+    if (!selected("port")) continue;
+    const Port port(n);  // integrates the burn once (about half a second)
     for (double t0 : {0.0, 0.5 * port.grain->web_burnout_time()}) {
       Model m(port.body(n), port.flow());
       const Result p = time_steps(m, t0, seconds);

@@ -6,8 +6,9 @@
 namespace vmbeam::dyn {
 
 AxialSystem::AxialSystem(const fem::Body& body, fem::MassScheme scheme, int quadrature_points,
-                         const RocketLoads& loads, bool mass_rate_term)
-    : FieldSystem(body, fem::Field::axial, scheme, quadrature_points, mass_rate_term),
+                         const RocketLoads& loads, bool mass_rate_term,
+                         std::shared_ptr<fem::LineMassSampler> line_mass)
+    : FieldSystem(body, fem::Field::axial, scheme, quadrature_points, mass_rate_term, std::move(line_mass)),
       loads_(loads),
       f_ext_(Eigen::VectorXd::Zero(size())),
       aft_(0),
@@ -15,6 +16,12 @@ AxialSystem::AxialSystem(const fem::Body& body, fem::MassScheme scheme, int quad
   K_ = sm_.stiffness();
   x_nodes_ = Eigen::Map<const Eigen::VectorXd>(body.mesh().x.data(), body.mesh().node_count());
   f_spin_ = Eigen::VectorXd::Zero(size());
+  const fem::Mesh& mesh = body.mesh();
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    stiffness_.push_back(body.element_section(e).EA() / mesh.element_length(e));
+    n0_.push_back(mesh.elements[e].n0);
+    n1_.push_back(mesh.elements[e].n1);
+  }
 }
 
 void AxialSystem::update(double t) {
@@ -52,12 +59,10 @@ std::pair<double, double> AxialSystem::peak_end_force(double t_end) const {
 }
 
 void AxialSystem::element_forces(const Eigen::VectorXd& u, std::vector<double>& P) const {
-  const fem::Mesh& mesh = sm_.body().mesh();
-  P.resize(mesh.element_count());
-  for (int e = 0; e < mesh.element_count(); ++e) {
-    const auto& el = mesh.elements[e];
-    P[e] = sm_.body().element_section(e).EA() * (u[el.n1] - u[el.n0]) / mesh.element_length(e);
-  }
+  // EA / h precomputed: one multiply per element (the strain of a linear bar is constant).
+  P.resize(stiffness_.size());
+  const double* k = stiffness_.data();
+  for (std::size_t e = 0; e < stiffness_.size(); ++e) P[e] = k[e] * (u[n1_[e]] - u[n0_[e]]);
 }
 
 }  // namespace vmbeam::dyn

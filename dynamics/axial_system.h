@@ -13,8 +13,10 @@ namespace vmbeam::dyn {
 /// rigid acceleration (5.8), gravity cancelling (5.9). K is constant; M and f change.
 class AxialSystem final : public FieldSystem {
  public:
+  /// `line_mass`: see FieldSystem (shared with the other field by the transient set-up).
   AxialSystem(const fem::Body& body, fem::MassScheme scheme, int quadrature_points,
-              const RocketLoads& loads, bool mass_rate_term);
+              const RocketLoads& loads, bool mass_rate_term,
+              std::shared_ptr<fem::LineMassSampler> line_mass = nullptr);
   void update(double t) override;
   /// The loads at the last update.
   const LoadState& loads() const { return load_; }
@@ -37,6 +39,8 @@ class AxialSystem final : public FieldSystem {
   double rate2_ = 0.0;                // theta'^2 of set_rotation_rate
   Eigen::VectorXd x_nodes_, f_spin_;  // node positions; the end forces plus the centrifugal load
   int aft_ = 0, fwd_ = 0;
+  std::vector<double> stiffness_;  // EA / h of each element, for element_forces
+  std::vector<int> n0_, n1_;       // its nodes
 };
 
 }  // namespace vmbeam::dyn

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 namespace vmbeam::dyn {
 
@@ -25,7 +26,8 @@ void sparse_times(const SparseMatrix& M, const Eigen::MatrixXd& R, Eigen::Matrix
 }  // namespace
 
 FieldSystem::FieldSystem(const fem::Body& body, fem::Field field, fem::MassScheme scheme,
-                         int quadrature_points, bool mass_rate_term)
+                         int quadrature_points, bool mass_rate_term,
+                         std::shared_ptr<fem::LineMassSampler> line_mass)
     : sm_(body, field, scheme, quadrature_points),
       rigid_(fem::rigid_basis(body.mesh(), field)),
       M_(sm_.assembler().zero_matrix()),
@@ -33,11 +35,14 @@ FieldSystem::FieldSystem(const fem::Body& body, fem::Field field, fem::MassSchem
       K_(sm_.assembler().zero_matrix()),
       f_(Eigen::VectorXd::Zero(sm_.size())),
       mass_rate_term_(mass_rate_term),
+      line_mass_(line_mass ? std::move(line_mass) : std::make_shared<fem::LineMassSampler>(body, quadrature_points)),
       MR_(sm_.size(), rigid_.vectors.cols()),
       G_(rigid_.vectors.cols(), rigid_.vectors.cols()),
       G_ldlt_(rigid_.vectors.cols()),
       rigid_coef_(rigid_.vectors.cols()),
       rigid_scratch_(rigid_.vectors.cols()) {
+  if (&line_mass_->body() != &body || line_mass_->quadrature_points() != quadrature_points)
+    throw std::invalid_argument("field system: the line-mass sampler belongs to another body or Gauss rule");
   bounds0_ = sm_.element_eigen_bounds(0.0);
   const auto& xq = sm_.quadrature_x();
   const int nq = sm_.quadrature_points();
@@ -59,7 +64,12 @@ FieldSystem::FieldSystem(const fem::Body& body, fem::Field field, fem::MassSchem
 
 void FieldSystem::update_mass(double t) {
   t_ = t;
-  sm_.fill_mass(t, M_);
+  // A separable mass needs no Gauss-point values (a combination of precomputed terms).
+  if (sm_.mass_is_separable()) {
+    sm_.fill_mass(t, M_);
+  } else {
+    sm_.fill_mass(t, line_mass_->at(t), M_);
+  }
   // The mass-rate term d(m v)/dt = m a + (dm/dt) v puts dM/dt in the damping slot. It is
   // off by default: burned propellant leaves with no velocity relative to the case
   // (paper 4.2; the m_C v_C terms of 3.13 and 3.25 vanish), so the inertia is m a only.
@@ -112,11 +122,11 @@ void FieldSystem::remove_rigid(const Eigen::VectorXd& w, Eigen::VectorXd& elasti
 double FieldSystem::highest_frequency() const {
   // M_e(t) >= r M_e(0) with r the smallest ratio m(x, t) / m(x, 0) over the Gauss points,
   // so the bound at t0 divided by r bounds the frequencies at t (fem::StructuralMatrices).
-  const auto& xq = sm_.quadrature_x();
-  const int nq = sm_.quadrature_points();
+  // The values at t are those M(t) was refilled from (evaluated once per time).
+  const std::span<const double> m = line_mass_->at(t_);
   double r = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < xq.size(); ++i) {
-    if (m0_q_[i] > 0.0) r = std::min(r, sm_.body().line_mass(static_cast<int>(i) / nq, xq[i], t_) / m0_q_[i]);
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    if (m0_q_[i] > 0.0) r = std::min(r, m[i] / m0_q_[i]);
   }
   if (!std::isfinite(r) || r <= 0.0) return std::numeric_limits<double>::infinity();
   return sm_.highest_frequency_bound(bounds0_, r, tension_at_gauss_points());

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -15,8 +16,12 @@ namespace vmbeam::dyn {
 /// Owns the field's matrices on one pattern; the derived system decides K(t) and f(t).
 class FieldSystem : public SecondOrderSystem {
  public:
+  /// `line_mass`: the line mass at the Gauss points, shared with the other field of the
+  /// same body and rule so that a non-separable grain is evaluated once per time (the
+  /// transient's set-up makes one for both); null: the system makes its own. Throws
+  /// std::invalid_argument when it belongs to another body or rule.
   FieldSystem(const fem::Body& body, fem::Field field, fem::MassScheme scheme, int quadrature_points,
-              bool mass_rate_term);
+              bool mass_rate_term, std::shared_ptr<fem::LineMassSampler> line_mass = nullptr);
 
   Eigen::Index size() const override { return sm_.size(); }
   const SparseMatrix& mass() const override { return M_; }
@@ -28,6 +33,8 @@ class FieldSystem : public SecondOrderSystem {
   bool has_damping() const override { return mass_rate_term_; }
 
   const fem::StructuralMatrices& matrices() const { return sm_; }
+  /// The line-mass sampler M(t) is refilled from (shared or the system's own).
+  const std::shared_ptr<fem::LineMassSampler>& line_mass_sampler() const { return line_mass_; }
   const fem::RigidBasis& rigid() const { return rigid_; }
   /// Time of the last update.
   double time() const { return t_; }
@@ -67,6 +74,7 @@ class FieldSystem : public SecondOrderSystem {
   void ensure_projection() const;
 
   bool mass_rate_term_;
+  std::shared_ptr<fem::LineMassSampler> line_mass_;
   mutable bool projection_current_ = false;
   // With a separable mass (fem::StructuralMatrices::mass_is_separable) M R and R^T M R are
   // the same combination of the terms' products, precomputed once: M_0 R, M_k R and their

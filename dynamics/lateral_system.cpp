@@ -11,8 +11,9 @@
 namespace vmbeam::dyn {
 
 LateralSystem::LateralSystem(const fem::Body& body, fem::MassScheme scheme, int quadrature_points,
-                             const RocketLoads& loads, LateralForceModel model, bool mass_rate_term)
-    : FieldSystem(body, fem::Field::lateral, scheme, quadrature_points, mass_rate_term),
+                             const RocketLoads& loads, LateralForceModel model, bool mass_rate_term,
+                             std::shared_ptr<fem::LineMassSampler> line_mass)
+    : FieldSystem(body, fem::Field::lateral, scheme, quadrature_points, mass_rate_term, std::move(line_mass)),
       loads_(loads),
       model_(model),
       quasi_static_(body, sm_.quadrature_x()),

@@ -36,8 +36,10 @@ struct LateralForceModel {
 /// (docs/flow_terms.md).
 class LateralSystem final : public FieldSystem {
  public:
+  /// `line_mass`: see FieldSystem (shared with the other field by the transient set-up).
   LateralSystem(const fem::Body& body, fem::MassScheme scheme, int quadrature_points,
-                const RocketLoads& loads, LateralForceModel model, bool mass_rate_term);
+                const RocketLoads& loads, LateralForceModel model, bool mass_rate_term,
+                std::shared_ptr<fem::LineMassSampler> line_mass = nullptr);
   /// The axial system and the displacement vector whose force the dynamic model uses;
   /// the caller keeps u_axial at the time of each update (the axial field is advanced first).
   void couple(const AxialSystem& axial, const Eigen::VectorXd& u_axial);

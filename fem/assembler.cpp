@@ -40,6 +40,14 @@ Assembler::Assembler(const Mesh& mesh, Field field)
       }
     }
   }
+  contiguous_ = true;
+  starts_.resize(static_cast<std::size_t>(mesh.element_count()) * nd);
+  for (std::size_t eb = 0; eb < starts_.size(); ++eb) {
+    const int* pos = &positions_[eb * nd];
+    starts_[eb] = pos[0];
+    for (int a = 1; a < nd; ++a) contiguous_ = contiguous_ && pos[a] == pos[0] + a;
+  }
+  if (!contiguous_) starts_.clear();
 }
 
 void Assembler::clear(SparseMatrix& A) {

@@ -43,6 +43,33 @@ class Assembler {
     double* v = A.valuePtr();
     for (int k = 0; k < nd2; ++k) v[pos[k]] += s * ke[k];
   }
+  /// True when each column of each element's block is a run of element_dofs() consecutive
+  /// entries of the value array (rows ascending with no other row between them): a chain
+  /// of nodes numbered in order, as make_mesh builds it. The block adds below then need
+  /// one start per column instead of a position per entry.
+  bool contiguous_columns() const { return contiguous_; }
+  /// Positions of the first entries (local row 0) of element e's element_dofs() columns
+  /// (contiguous_columns() only).
+  const int* column_starts(int e) const { return &starts_[static_cast<std::size_t>(e) * element_dofs()]; }
+  /// Adds s times the N x N element matrix ke (stored column by column) into A's values
+  /// through the column starts: N = element_dofs() fixed at compile time, so the adds
+  /// unroll into runs of consecutive values (contiguous_columns() only).
+  template <int N>
+  void add_scaled_block(int e, const double* ke, double s, SparseMatrix& A) const {
+    const int* start = &starts_[static_cast<std::size_t>(e) * N];
+    double* v = A.valuePtr();
+    // Fixed-size maps: the runs do not overlap ke, so each is a vector multiply-add.
+    using Column = Eigen::Matrix<double, N, 1>;
+    for (int b = 0; b < N; ++b) Eigen::Map<Column>(v + start[b]) += s * Eigen::Map<const Column>(ke + b * N);
+  }
+  /// The same without the scale.
+  template <int N>
+  void add_block(int e, const double* ke, SparseMatrix& A) const {
+    const int* start = &starts_[static_cast<std::size_t>(e) * N];
+    double* v = A.valuePtr();
+    using Column = Eigen::Matrix<double, N, 1>;
+    for (int b = 0; b < N; ++b) Eigen::Map<Column>(v + start[b]) += Eigen::Map<const Column>(ke + b * N);
+  }
   /// Sets all values of A to zero (pattern kept).
   static void clear(SparseMatrix& A);
 
@@ -52,6 +79,8 @@ class Assembler {
   SparseMatrix pattern_;
   std::vector<int> dofs_;
   std::vector<int> positions_;
+  bool contiguous_ = false;
+  std::vector<int> starts_;  // per element and local column: position of local row 0
 };
 
 }  // namespace vmbeam::fem

@@ -63,7 +63,67 @@ KernelTables::KernelTables(int quadrature_points) : rule_(numerics::gauss_legend
     bar_nn_.push_back(w * nb * nb.transpose());
     beam_nn_.push_back(w * nr * nr.transpose());
     beam_dd_.push_back(w * dr * dr.transpose());
+    const Mat2& b = bar_nn_.back();
+    bar_packed_.insert(bar_packed_.end(), {b(0, 0), b(0, 1), b(1, 1)});
+    const Mat4& m = beam_nn_.back();
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r <= c; ++r) beam_packed_.push_back(m(r, c));
   }
+}
+
+namespace {
+
+// s_k = sum_q m_q T_qk over the packed tables (K entries per point), q in order from zero
+// (the sums of bar_mass and beam_mass, the same doubles). Q fixed at compile time unrolls
+// the whole sum; Q = 0 is the run-time count n.
+template <int K, int Q>
+void packed_sums(const double* m_q, const double* table, int n, double* s) {
+  const int points = Q > 0 ? Q : n;
+  for (int k = 0; k < K; ++k) s[k] = 0.0;
+  for (int q = 0; q < points; ++q)
+    for (int k = 0; k < K; ++k) s[k] += m_q[q] * table[q * K + k];
+}
+
+template <int K>
+void packed_sums(const double* m_q, const double* table, int n, double* s) {
+  switch (n) {
+    case 2: return packed_sums<K, 2>(m_q, table, n, s);
+    case 3: return packed_sums<K, 3>(m_q, table, n, s);
+    case 4: return packed_sums<K, 4>(m_q, table, n, s);
+    case 5: return packed_sums<K, 5>(m_q, table, n, s);
+    case 6: return packed_sums<K, 6>(m_q, table, n, s);
+    default: return packed_sums<K, 0>(m_q, table, n, s);
+  }
+}
+
+}  // namespace
+
+void KernelTables::bar_mass_values(const double* m_q, double h, double* out) const {
+  double s[3];
+  packed_sums<3>(m_q, bar_packed_.data(), points(), s);
+  const double c = 0.5 * h;  // dx = (h/2) dxi
+  out[0] = c * s[0];
+  out[1] = out[2] = c * s[1];
+  out[3] = c * s[2];
+}
+
+void KernelTables::beam_mass_values(const double* m_q, double h, double* out) const {
+  double s[10];
+  packed_sums<10>(m_q, beam_packed_.data(), points(), s);
+  // (h/2) D m D with D = diag(1, h/2, 1, h/2): entry (r, c) scaled by (h/2) d_r d_c.
+  const double c1 = 0.5 * h, c2 = c1 * c1, c3 = c2 * c1;
+  // Packed entries (0,0) (0,1) (1,1) (0,2) (1,2) (2,2) (0,3) (1,3) (2,3) (3,3), each written to
+  // (r, c) and (c, r) of the column-major 4 x 4.
+  out[0] = c1 * s[0];
+  out[1] = out[4] = c2 * s[1];
+  out[5] = c3 * s[2];
+  out[2] = out[8] = c1 * s[3];
+  out[6] = out[9] = c2 * s[4];
+  out[10] = c1 * s[5];
+  out[3] = out[12] = c2 * s[6];
+  out[7] = out[13] = c3 * s[7];
+  out[11] = out[14] = c2 * s[8];
+  out[15] = c3 * s[9];
 }
 
 Mat2 KernelTables::bar_mass(const double* m_q, double h) const {

@@ -47,9 +47,17 @@ class KernelTables {
   /// Beam geometric stiffness int P N'^T N' dx from the axial force P at the quadrature
   /// points (P > 0 in tension); the unit-force tables are scaled by P point by point.
   Mat4 beam_geometric(const double* P_q, double h) const;
+  /// bar_mass into its four values, column by column (the same doubles).
+  void bar_mass_values(const double* m_q, double h, double* out) const;
+  /// beam_mass into its sixteen values, column by column, from the ten distinct entries of
+  /// the symmetric matrix (equal to beam_mass to round-off: the rotation scaling is applied
+  /// as one factor per entry).
+  void beam_mass_values(const double* m_q, double h, double* out) const;
 
  private:
   GaussRule rule_;
+  std::vector<double> bar_packed_;   // per point: w_q N N^T, entries (0,0), (0,1), (1,1)
+  std::vector<double> beam_packed_;  // per point: w_q Nr Nr^T, the upper triangle by columns
   std::vector<Mat2> bar_nn_;   // w_q N N^T on the reference element
   std::vector<Mat4> beam_nn_;  // w_q Nr Nr^T with Nr the h-free Hermite functions
   std::vector<Mat4> beam_dd_;  // w_q Nr' Nr'^T (d/dxi)

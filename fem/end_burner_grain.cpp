@@ -30,6 +30,20 @@ double EndBurnerGrain::mass(double x, double t) const {
   return (face_ == BurnFace::aft ? x >= xf : x <= xf) ? m_ : 0.0;
 }
 
+void EndBurnerGrain::mass_at(std::span<const double> x, double t, std::span<double> m) const {
+  const std::size_t n = x.size();
+  if (t <= 0.0 || t >= burnout_time()) {
+    std::fill(m.begin(), m.begin() + static_cast<std::ptrdiff_t>(n), t <= 0.0 ? m_ : 0.0);
+    return;
+  }
+  const double xf = front(t);
+  if (face_ == BurnFace::aft) {
+    for (std::size_t i = 0; i < n; ++i) m[i] = x[i] >= xf ? m_ : 0.0;
+  } else {
+    for (std::size_t i = 0; i < n; ++i) m[i] = x[i] <= xf ? m_ : 0.0;
+  }
+}
+
 double EndBurnerGrain::rate(double /*x*/, double /*t*/) const { return 0.0; }
 
 PointRate EndBurnerGrain::point_rate(int /*k*/, double t) const {

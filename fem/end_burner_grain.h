@@ -22,6 +22,8 @@ class EndBurnerGrain final : public Grain {
   /// numerics::ParameterError naming "propellant_mass" or "front_speed".
   EndBurnerGrain(double x_aft, double x_fwd, double propellant_mass, BurnFace face, double front_speed);
   double mass(double x, double t) const override;
+  /// mass() at every point with the front found once.
+  void mass_at(std::span<const double> x, double t, std::span<double> m) const override;
   /// 0: the whole rate is the front's (point_rate).
   double rate(double x, double t) const override;
   double burnout_time() const override { return (x_fwd_ - x_aft_) / speed_; }

@@ -22,6 +22,10 @@ double weighted_mass(const Grain& grain, double a, double b, double t, int point
 
 }  // namespace
 
+void Grain::mass_at(std::span<const double> x, double t, std::span<double> m) const {
+  for (std::size_t i = 0; i < x.size(); ++i) m[i] = mass(x[i], t);
+}
+
 double propellant_mass(const Grain& grain, double a, double b, double t, int points) {
   return weighted_mass(grain, a, b, t, points, [](double) { return 1.0; });
 }
@@ -58,6 +62,10 @@ double UniformGrain::burnout_time() const {
 double UniformGrain::mass(double /*x*/, double t) const {
   if (t <= 0.0) return m0_;
   return t >= burnout_time() ? 0.0 : m0_ - rate_ * t;
+}
+
+void UniformGrain::mass_at(std::span<const double> x, double t, std::span<double> m) const {
+  std::fill(m.begin(), m.begin() + static_cast<std::ptrdiff_t>(x.size()), mass(0.0, t));
 }
 
 double UniformGrain::rate(double /*x*/, double t) const {

@@ -4,6 +4,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <span>
 
 namespace vmbeam::fem {
 
@@ -22,6 +23,12 @@ class Grain {
   virtual ~Grain() = default;
   /// Propellant mass per unit length at body coordinate x and time t (>= 0).
   virtual double mass(double x, double t) const = 0;
+  /// m_prop(x_i, t) for every point x_i into m_i (m.size() == x.size()), each value the
+  /// same double as mass(x_i, t). M(t) is refilled from the mass at all Gauss points of a
+  /// segment at one time, so a grain can do its time interpolation once per call instead of
+  /// once per point; points in increasing order are the fast case (a table walks its x
+  /// entries forward), any order is correct. The default calls mass() point by point.
+  virtual void mass_at(std::span<const double> x, double t, std::span<double> m) const;
   /// Time rate d m_prop / dt at (x, t) (<= 0 while burning, 0 after burnout), without the
   /// concentrated rates of point_rate().
   virtual double rate(double x, double t) const = 0;
@@ -96,6 +103,7 @@ class UniformGrain final : public Grain {
   /// Initial propellant mass per length and burn rate (both > 0; rate 0 means no burn).
   UniformGrain(double initial_mass, double burn_rate);
   double mass(double x, double t) const override;
+  void mass_at(std::span<const double> x, double t, std::span<double> m) const override;
   double rate(double x, double t) const override;
   double burnout_time() const override;
   bool uniform_in_x() const override { return true; }

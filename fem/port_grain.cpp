@@ -212,6 +212,30 @@ double PortGrain::mass(double x, double t) const {
   return rho_ * kPi * (R_ * R_ - r * r);  // G4.2
 }
 
+void PortGrain::mass_at(std::span<const double> x, double t, std::span<double> m) const {
+  const std::size_t n = x.size();
+  if (t >= burnout_) {
+    std::fill(m.begin(), m.begin() + static_cast<std::ptrdiff_t>(n), 0.0);
+    return;
+  }
+  const Slice& S = slice(t);
+  const auto& s = h_.stations;
+  const std::size_t last = n_stations_ - 2;
+  std::size_t j = interval(n > 0 ? x[0] : x0_);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double xk = x[k];
+    if (!faces_.empty() && (xk < S.face_aft || xk > S.face_fwd)) {
+      m[k] = 0.0;
+      continue;
+    }
+    // The interval of interval(xk), found from the previous point's.
+    while (j > 0 && xk < s[j]) --j;
+    while (j < last && xk >= s[j + 1]) ++j;
+    const double r = std::min(R_, S.r0[j] + S.r1[j] * xk);
+    m[k] = rho_ * kPi * (R_ * R_ - r * r);  // G4.2
+  }
+}
+
 double PortGrain::rate(double x, double t) const {
   if (t < 0.0 || t >= burnout_) return 0.0;
   const Slice& S = slice(t);

@@ -34,6 +34,9 @@ class PortGrain final : public Grain {
   /// "density" or "stations".
   PortGrain(double outer_radius, double density, PortGrainHistory history);
   double mass(double x, double t) const override;
+  /// mass() at every point with the time slice taken once and the station intervals walked
+  /// from the previous point's.
+  void mass_at(std::span<const double> x, double t, std::span<double> m) const override;
   double rate(double x, double t) const override;
   /// The first time the propellant is gone everywhere (the burn's last row, refined to the
   /// instant the interpolated mass vanishes).

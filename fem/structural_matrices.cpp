@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "numerics/gauss_legendre.h"
+
 namespace vmbeam::fem {
 
 namespace {
@@ -33,20 +35,66 @@ Mat6 field_matrix(Field f, const Mat2& bar, const Mat4& beam) {
 
 }  // namespace
 
+std::vector<double> element_gauss_points(const Mesh& mesh, const GaussRule& rule) {
+  std::vector<double> x;
+  x.reserve(static_cast<std::size_t>(mesh.element_count()) * rule.size());
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    const double x0 = mesh.x[mesh.elements[e].n0];
+    const double h = mesh.element_length(e);
+    for (double s : rule.points) x.push_back(x0 + 0.5 * h * (s + 1.0));
+  }
+  return x;
+}
+
+LineMassSampler::LineMassSampler(const Body& body, int quadrature_points)
+    : body_(body), nq_(quadrature_points) {
+  x_ = element_gauss_points(body.mesh(), numerics::gauss_legendre(quadrature_points));
+  m_.assign(x_.size(), 0.0);
+  const Mesh& mesh = body.mesh();
+  const std::size_t nq = static_cast<std::size_t>(nq_);
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    const int k = mesh.elements[e].segment;
+    if (runs_.empty() || runs_.back().segment != k)
+      runs_.push_back({k, static_cast<std::size_t>(e) * nq, 0});
+    runs_.back().count += nq;
+  }
+}
+
+void LineMassSampler::evaluate(double t, std::span<double> m) const {
+  if (m.size() != x_.size()) throw std::invalid_argument("line mass sampler: wrong output size");
+  const std::span<const double> x(x_);
+  for (const Run& run : runs_) {
+    const std::span<double> out = m.subspan(run.first, run.count);
+    body_.segment_grain(run.segment).mass_at(x.subspan(run.first, run.count), t, out);
+    const double m_case = body_.section(run.segment).case_mass;
+    for (double& v : out) v = m_case + v;  // Body::line_mass's sum
+  }
+}
+
+std::span<const double> LineMassSampler::at(double t) {
+  if (!valid_ || t != t_) {
+    evaluate(t, m_);
+    t_ = t;
+    valid_ = true;
+  }
+  return m_;
+}
+
 StructuralMatrices::StructuralMatrices(const Body& body, Field field, MassScheme scheme,
                                        int quadrature_points)
     : body_(body),
       assembler_(body.mesh(), field),
       scheme_(scheme),
       tables_(quadrature_points),
-      mq_(quadrature_points) {
+      xq_(element_gauss_points(body.mesh(), tables_.rule())),
+      mq_(quadrature_points),
+      mq_all_(xq_.size()),
+      block_(static_cast<std::size_t>(assembler_.element_dofs()) * assembler_.element_dofs()),
+      sampler_(body, quadrature_points) {
   const Mesh& mesh = body.mesh();
-  xq_.reserve(static_cast<std::size_t>(mesh.element_count()) * quadrature_points);
   K_ = assembler_.zero_matrix();
   for (int e = 0; e < mesh.element_count(); ++e) {
-    const double x0 = mesh.x[mesh.elements[e].n0];
     const double h = mesh.element_length(e);
-    for (double s : tables_.rule().points) xq_.push_back(x0 + 0.5 * h * (s + 1.0));
     const Section& sec = body.element_section(e);
     assembler_.add(e, field_matrix(field, bar_stiffness(sec.EA(), h), beam_stiffness(sec.EI(), h)),
                    K_);
@@ -149,8 +197,15 @@ void StructuralMatrices::add_geometric_per_element(std::span<const double> P_e, 
     throw std::invalid_argument("geometric stiffness: wrong P size");
   if (!has_lateral(field())) return;
   const int nd2 = assembler_.element_dofs() * assembler_.element_dofs();
+  const double* g = unit_geometric_.data();
+  if (field() == Field::lateral && assembler_.contiguous_columns()) {
+    // The 4 x 4 blocks by their column starts: four runs of four values per element.
+    for (std::size_t e = 0; e < P_e.size(); ++e)
+      assembler_.add_scaled_block<4>(static_cast<int>(e), g + e * 16, P_e[e], KG);
+    return;
+  }
   for (std::size_t e = 0; e < P_e.size(); ++e)
-    assembler_.add_scaled(static_cast<int>(e), &unit_geometric_[e * nd2], P_e[e], KG);
+    assembler_.add_scaled(static_cast<int>(e), g + e * nd2, P_e[e], KG);
 }
 
 template <class Density>
@@ -249,7 +304,68 @@ void StructuralMatrices::fill_mass(double t, SparseMatrix& M) {
     }
     return;
   }
-  fill_line_mass(t, [&](int e, double x) { return body_.line_mass(e, x, t); }, true, true, M);
+  sampler_.evaluate(t, mq_all_);
+  fill_mass(t, mq_all_, M);
+}
+
+void StructuralMatrices::element_mass_at_points(int e, const double* m_q, ElementMass& out) const {
+  const double h = body_.mesh().element_length(e);
+  const GaussRule& rule = tables_.rule();
+  out.total = 0.0;
+  for (int q = 0; q < rule.size(); ++q) out.total += m_q[q] * rule.weights[q] * 0.5 * h;
+  out.bar = has_axial(field()) ? tables_.bar_mass(m_q, h) : Mat2::Zero();
+  out.beam = has_lateral(field()) ? tables_.beam_mass(m_q, h) : Mat4::Zero();
+  apply_scheme(out);
+}
+
+void StructuralMatrices::fill_mass(double t, std::span<const double> m_q, SparseMatrix& M) {
+  if (separable_mass_) {
+    fill_mass(t, M);
+    return;
+  }
+  if (m_q.size() != xq_.size()) throw std::invalid_argument("fill_mass: wrong size of the Gauss-point mass");
+  const Mesh& mesh = body_.mesh();
+  const int nq = tables_.points();
+  // The consistent mass of a single field goes straight from the sums to the value array:
+  // the element's distinct entries (3 for the bar, 10 for the beam) and one run of values
+  // per column (Assembler::add_block); other schemes and the frame go through the matrices.
+  const bool lean = scheme_ == MassScheme::consistent && field() != Field::frame && assembler_.contiguous_columns();
+  Assembler::clear(M);
+  ElementMass em;
+  // The next grain breakpoint after the element's start, carried along the chain: an
+  // element is cut when it lies before the element's end. Only when the element does not
+  // start where the last one ended, or the breakpoint is behind it, is the grain asked again
+  // (Grain::next_breakpoint gives the first one strictly after its x).
+  double next = 0.0, last_end = 0.0;
+  const Grain* last_grain = nullptr;
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    const double x0 = mesh.x[mesh.elements[e].n0];
+    const double x1 = mesh.x[mesh.elements[e].n1];
+    const Grain& grain = body_.element_grain(e);
+    if (&grain != last_grain || x0 != last_end || !(next > x0)) next = grain.next_breakpoint(x0, t);
+    last_grain = &grain;
+    last_end = x1;
+    if (next < x1) {
+      element_mass(e, t, [&](int el, double x) { return body_.line_mass(el, x, t); }, true, mq_.data(), em);
+      apply_scheme(em);
+      add_element(e, em.bar, em.beam, M);
+      continue;
+    }
+    const double* m_e = &m_q[static_cast<std::size_t>(e) * nq];
+    if (lean) {
+      if (field() == Field::lateral) {
+        tables_.beam_mass_values(m_e, x1 - x0, block_.data());
+        assembler_.add_block<4>(e, block_.data(), M);
+      } else {
+        tables_.bar_mass_values(m_e, x1 - x0, block_.data());
+        assembler_.add_block<2>(e, block_.data(), M);
+      }
+      continue;
+    }
+    element_mass_at_points(e, m_e, em);
+    add_element(e, em.bar, em.beam, M);
+  }
+  add_point_masses(M);
 }
 
 void StructuralMatrices::fill_mass_rate(double t, SparseMatrix& Mdot) {

@@ -11,6 +11,42 @@
 
 namespace vmbeam::fem {
 
+/// The Gauss points of every element, element by element: x_0 + (h/2)(s_q + 1) for the
+/// rule's points s_q (StructuralMatrices::quadrature_x()).
+std::vector<double> element_gauss_points(const Mesh& mesh, const GaussRule& rule);
+
+/// The line mass m(x, t) = m_case + m_prop(x, t) at the Gauss points of every element (the
+/// order of StructuralMatrices::quadrature_x()), each grain asked once per run of its
+/// elements (Grain::mass_at). The axial and lateral fields refill M(t) from the same values
+/// at the same times, so one sampler made by the transient's set-up and handed to both
+/// evaluates the grains once per step instead of once per field (dyn::FieldSystem).
+class LineMassSampler {
+ public:
+  LineMassSampler(const Body& body, int quadrature_points);
+  const Body& body() const { return body_; }
+  int quadrature_points() const { return nq_; }
+  /// The Gauss points, element by element.
+  const std::vector<double>& x() const { return x_; }
+  /// m at the Gauss points at time t into m (x().size() values), each the same double as
+  /// Body::line_mass at that point.
+  void evaluate(double t, std::span<double> m) const;
+  /// m at the Gauss points at time t: evaluated when t is not the time of the last call,
+  /// else that call's values (they depend on t alone). Valid until the next call.
+  std::span<const double> at(double t);
+
+ private:
+  struct Run {  // consecutive elements of one segment: one mass_at call
+    int segment = 0;
+    std::size_t first = 0, count = 0;  // Gauss points
+  };
+  const Body& body_;
+  int nq_;
+  std::vector<double> x_, m_;
+  std::vector<Run> runs_;
+  double t_ = 0.0;
+  bool valid_ = false;
+};
+
 /// Builds the constant elastic stiffness once and refills M(t) and K_G(P) in place on the
 /// shared pattern. m(x, t) and P(x) are sampled at the Gauss points of each element, so any
 /// grain shape and any axial force field are integrated to the rule's degree; an element
@@ -32,6 +68,10 @@ class StructuralMatrices {
   const SparseMatrix& stiffness() const { return K_; }
   /// Refills M with the mass at time t (line mass plus point masses).
   void fill_mass(double t, SparseMatrix& M);
+  /// The same from the line mass m_q at quadrature_x() at time t (LineMassSampler::at(t),
+  /// shared with the other field), which a separable mass does not need. Elements cut by a
+  /// grain breakpoint are integrated piece by piece from the grain itself, as fill_mass.
+  void fill_mass(double t, std::span<const double> m_q, SparseMatrix& M);
   /// True when M(t) = M_0 + sum_k a_k(t) M_k with constant M_0 (point masses, case mass) and
   /// M_k (one per segment): every grain separable in time (Grain::separable_in_time), and
   /// the scheme linear in m or the segment's m(x, t) a scaled fixed profile. fill_mass and
@@ -96,6 +136,8 @@ class StructuralMatrices {
   void apply_scheme(ElementMass& m) const;
   template <class Density>
   void fill_line_mass(double t, Density&& density, bool split, bool with_points, SparseMatrix& M);
+  // The consistent (or the scheme's) element mass from m at the element's Gauss points.
+  void element_mass_at_points(int e, const double* m_q, ElementMass& out) const;
   void add_point_masses(SparseMatrix& M) const;
   // The consistent matrices of the concentrated rates (burning fronts) in element e at time
   // t; false when there are none.
@@ -110,6 +152,8 @@ class StructuralMatrices {
   KernelTables tables_;
   std::vector<double> xq_;
   std::vector<double> mq_;  // scratch: m at one element's Gauss points
+  std::vector<double> mq_all_;  // scratch: m at all Gauss points (fill_mass without a sampler)
+  std::vector<double> block_;   // scratch: one element matrix, column by column
   SparseMatrix K_;
   // Fast paths. Separable mass: M(t) = M_0 + sum_k a_k(t) M_k; a segment uniform in x has
   // M_k its unit-mass matrix and a_k = m_case + m_prop(t), a separable one M_k the matrix
@@ -128,6 +172,7 @@ class StructuralMatrices {
   std::vector<MassTerm> mass_terms_;
   std::vector<double> mass_coef_, rate_coef_;
   std::vector<double> unit_geometric_;  // element_count * element_dofs^2, pattern order
+  LineMassSampler sampler_;  // for fill_mass(t, M): evaluated afresh at every call
 };
 
 }  // namespace vmbeam::fem

@@ -112,6 +112,43 @@ double TableGrain::mass(double x, double t) const {
   return (1.0 - b) * row(i, x) + b * row(i + 1, x);
 }
 
+void TableGrain::mass_at(std::span<const double> x, double t, std::span<double> m) const {
+  const std::size_t n = x.size(), nx = x_.size();
+  if (t >= t_.back() && !(t <= 0.0)) {
+    std::fill(m.begin(), m.begin() + static_cast<std::ptrdiff_t>(n), 0.0);
+    return;
+  }
+  // The row pair and weight of mass(): row i alone before t = 0.
+  std::size_t i = 0;
+  double b = 0.0;
+  const bool first_row = t <= 0.0;
+  if (!first_row) {
+    i = static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
+    b = (t - t_[i]) / (t_[i + 1] - t_[i]);
+  }
+  const double* r = &m_[i * nx];
+  const double* s = first_row ? r : r + nx;
+  std::size_t j = 0;  // x_[j] <= x < x_[j + 1] for the last interior point
+  for (std::size_t k = 0; k < n; ++k) {
+    const double xk = x[k];
+    double ri, si;  // row(i, x) and row(i + 1, x), as row() forms them
+    if (xk <= x_.front()) {
+      ri = r[0];
+      si = s[0];
+    } else if (xk >= x_.back()) {
+      ri = r[nx - 1];
+      si = s[nx - 1];
+    } else {
+      while (j > 0 && xk < x_[j]) --j;
+      while (xk >= x_[j + 1]) ++j;
+      const double a = (xk - x_[j]) / (x_[j + 1] - x_[j]);
+      ri = (1.0 - a) * r[j] + a * r[j + 1];
+      si = (1.0 - a) * s[j] + a * s[j + 1];
+    }
+    m[k] = first_row ? ri : (1.0 - b) * ri + b * si;
+  }
+}
+
 double TableGrain::rate(double x, double t) const {
   if (t < 0.0 || t >= t_.back()) return 0.0;
   const std::size_t i = static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;

@@ -20,6 +20,9 @@ class TableGrain final : public Grain {
   TableGrain(std::vector<double> x, std::vector<double> t, const std::vector<std::vector<double>>& mass,
              double x_aft, double x_fwd);
   double mass(double x, double t) const override;
+  /// mass() at every point with the time row found once and the x entries walked from
+  /// the previous point's (forward for increasing points).
+  void mass_at(std::span<const double> x, double t, std::span<double> m) const override;
   double rate(double x, double t) const override;
   /// The first time the row is zero all over the segment.
   double burnout_time() const override { return burnout_; }

@@ -37,6 +37,21 @@ double TaperedGrain::mass(double x, double t) const {
   return t >= tb ? 0.0 : m0 * (1.0 - t / tb);
 }
 
+void TaperedGrain::mass_at(std::span<const double> x, double t, std::span<double> m) const {
+  // The expressions of mass(), so each value is the same double.
+  const double length = x_fwd_ - x_aft_;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double s = std::clamp((x[i] - x_aft_) / length, 0.0, 1.0);
+    const double m0 = m_aft_ + (m_fwd_ - m_aft_) * s;
+    if (t <= 0.0) {
+      m[i] = m0;
+      continue;
+    }
+    const double tb = t_aft_ + (t_fwd_ - t_aft_) * s;
+    m[i] = t >= tb ? 0.0 : m0 * (1.0 - t / tb);
+  }
+}
+
 double TaperedGrain::rate(double x, double t) const {
   const double s = fraction(x);
   const double tb = t_aft_ + (t_fwd_ - t_aft_) * s;

@@ -19,6 +19,8 @@ class TaperedGrain final : public Grain {
   TaperedGrain(double x_aft, double x_fwd, double mass_aft, double mass_fwd, double burnout_aft,
                double burnout_fwd);
   double mass(double x, double t) const override;
+  /// mass() at every point, inlined: no call per point.
+  void mass_at(std::span<const double> x, double t, std::span<double> m) const override;
   double rate(double x, double t) const override;
   double burnout_time() const override;
   bool uniform_in_x() const override { return m_aft_ == m_fwd_ && t_aft_ == t_fwd_; }

@@ -55,3 +55,8 @@ vmbeam_add_test(dynamics_fe_galerkin_moving_tests LABEL verification
 vmbeam_add_test(dynamics_separable_mass_tests LABEL unit
   SOURCES test_separable_mass.cpp
   LIBS vmbeam_dynamics)
+
+# One line-mass sampler for both fields: a non-separable grain evaluated once per time.
+vmbeam_add_test(dynamics_shared_line_mass_tests LABEL unit
+  SOURCES test_shared_line_mass.cpp
+  LIBS vmbeam_dynamics)

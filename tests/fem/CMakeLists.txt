@@ -40,3 +40,8 @@ vmbeam_add_test(fem_port_grain_tests LABEL verification
 vmbeam_add_test(fem_follower_modes_tests LABEL verification
   SOURCES test_follower_modes.cpp
   LIBS vmbeam_app nlohmann_json::nlohmann_json)
+# The per-step refill without per-field quadrature: batched grain values, the shared line-mass
+# sampler, the lean consistent sums and the column-run K_G against written-out sums.
+vmbeam_add_test(fem_line_mass_sampler_tests LABEL unit
+  SOURCES test_line_mass_sampler.cpp
+  LIBS vmbeam_fem)
