@@ -50,8 +50,6 @@ void LateralSystem::update(double t) {
     quasi_static_.evaluate(t, load.ends, P_q_);
     for (double& P : P_q_) P -= pressure_tension;
   }
-  const SparseMatrix& K0 = sm_.stiffness();
-  std::copy(K0.valuePtr(), K0.valuePtr() + K0.nonZeros(), K_.valuePtr());
   if (pipe_flow_) {
     // Pipe conveying fluid (Paidoussis 1998, eq. 3.38): the flow's centrifugal term
     // m_F v^2 y_xx acts as a compression m_F v^2 = Mdot^2 / (rho A_F) (fluid/distributed_forces.h).
@@ -74,8 +72,10 @@ void LateralSystem::update(double t) {
     }
   }
   if (model_.dynamic && !pipe_flow_) {
-    sm_.add_geometric_per_element(P_e_, K_);  // K = K_EI + K_G in one pass
+    sm_.stiffness_plus_geometric_per_element(P_e_, K_);  // K = K_EI + K_G in one pass
   } else {
+    const SparseMatrix& K0 = sm_.stiffness();
+    std::copy(K0.valuePtr(), K0.valuePtr() + K0.nonZeros(), K_.valuePtr());
     sm_.add_geometric(P_q_, K_);  // the same from P at the Gauss points, one pass
   }
 

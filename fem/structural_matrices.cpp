@@ -116,6 +116,25 @@ void StructuralMatrices::precompute_fast_paths() {
         for (int a = 0; a < nd; ++a) unit_geometric_[(static_cast<std::size_t>(e) * nd + b) * nd + a] = g(a, b);
     }
   }
+  if (field() == Field::lateral && assembler_.contiguous_columns()) {
+    // Walk the elements in order, marking the values written: the one-pass refill needs the
+    // written values of each run to be its leading ones, and every value to be written.
+    std::vector<unsigned char> written(static_cast<std::size_t>(K_.nonZeros()), 0);
+    touched_prefix_.assign(static_cast<std::size_t>(mesh.element_count()) * 4, 0);
+    bool ok = true;
+    for (int e = 0; e < mesh.element_count() && ok; ++e) {
+      const int* start = assembler_.column_starts(e);
+      for (int b = 0; b < 4; ++b) {
+        int prefix = 0;
+        while (prefix < 4 && written[start[b] + prefix]) ++prefix;
+        for (int a = prefix; a < 4; ++a) ok = ok && !written[start[b] + a];
+        for (int a = 0; a < 4; ++a) written[start[b] + a] = 1;
+        touched_prefix_[static_cast<std::size_t>(e) * 4 + b] = static_cast<unsigned char>(prefix);
+      }
+    }
+    ok = ok && std::all_of(written.begin(), written.end(), [](unsigned char w) { return w != 0; });
+    if (!ok) touched_prefix_.clear();
+  }
   // The separable refill (class comment): the scheme's element mass of m_case + s(t) p(x)
   // is M(m_case) + s(t) M(p) when the scheme is linear in m (consistent, blended), and for
   // any scheme (all are homogeneous of degree one in m) when m is s(t) p(x) alone or
@@ -206,6 +225,41 @@ void StructuralMatrices::add_geometric_per_element(std::span<const double> P_e, 
   }
   for (std::size_t e = 0; e < P_e.size(); ++e)
     assembler_.add_scaled(static_cast<int>(e), g + e * nd2, P_e[e], KG);
+}
+
+void StructuralMatrices::stiffness_plus_geometric_per_element(std::span<const double> P_e, SparseMatrix& K) const {
+  if (P_e.size() != static_cast<std::size_t>(body_.mesh().element_count()))
+    throw std::invalid_argument("geometric stiffness: wrong P size");
+  if (touched_prefix_.empty()) {
+    std::copy(K_.valuePtr(), K_.valuePtr() + K_.nonZeros(), K.valuePtr());
+    add_geometric_per_element(P_e, K);
+    return;
+  }
+  using Run2 = Eigen::Vector2d;
+  using Run4 = Eigen::Vector4d;
+  const double* k0 = K_.valuePtr();
+  double* v = K.valuePtr();
+  const double* g = unit_geometric_.data();
+  const unsigned char* prefix = touched_prefix_.data();
+  for (std::size_t e = 0; e < P_e.size(); ++e, g += 16, prefix += 4) {
+    const int* start = assembler_.column_starts(static_cast<int>(e));
+    const double s = P_e[e];
+    for (int b = 0; b < 4; ++b) {
+      double* run = v + start[b];
+      const double* elastic = k0 + start[b];
+      const double* gb = g + 4 * b;
+      if (prefix[b] == 0) {
+        Eigen::Map<Run4> out(run);
+        out = Eigen::Map<const Run4>(elastic) + s * Eigen::Map<const Run4>(gb);
+      } else if (prefix[b] == 2) {  // a chain: the node shared with the element before
+        Eigen::Map<Run2> shared(run), fresh(run + 2);
+        shared += s * Eigen::Map<const Run2>(gb);
+        fresh = Eigen::Map<const Run2>(elastic + 2) + s * Eigen::Map<const Run2>(gb + 2);
+      } else {
+        for (int a = 0; a < 4; ++a) run[a] = (a < prefix[b] ? run[a] : elastic[a]) + s * gb[a];
+      }
+    }
+  }
 }
 
 template <class Density>

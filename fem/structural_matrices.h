@@ -97,6 +97,11 @@ class StructuralMatrices {
   void fill_geometric_per_element(std::span<const double> P_e, SparseMatrix& KG) const;
   /// Adds that K_G to A's values (A holds, e.g., the elastic K already): one pass, no clear.
   void add_geometric_per_element(std::span<const double> P_e, SparseMatrix& A) const;
+  /// K = stiffness() + K_G(P_e) written in one pass over the element blocks (each value
+  /// taken from the elastic K where an element first touches it, added to afterwards), so
+  /// the elastic values are not copied first; the same doubles as the copy followed by
+  /// add_geometric_per_element.
+  void stiffness_plus_geometric_per_element(std::span<const double> P_e, SparseMatrix& K) const;
   /// Per-element largest eigenvalues at time t: of (K_e, M_e) and of (K_G1,e, M_e) with the
   /// unit-tension geometric stiffness. The largest element eigenvalue bounds the assembled
   /// one (Irons 1970), so sqrt(max_e (stiffness_e + P_e geometric_e)) bounds the highest
@@ -172,6 +177,10 @@ class StructuralMatrices {
   std::vector<MassTerm> mass_terms_;
   std::vector<double> mass_coef_, rate_coef_;
   std::vector<double> unit_geometric_;  // element_count * element_dofs^2, pattern order
+  // The one-pass K = K_EI + K_G (lateral field, column runs): per element and column, how
+  // many leading values of its run an earlier element has written (the rest are first
+  // touched here); empty when the runs do not cover the pattern that way.
+  std::vector<unsigned char> touched_prefix_;
   LineMassSampler sampler_;  // for fill_mass(t, M): evaluated afresh at every call
 };
 

@@ -259,3 +259,26 @@ TEST(AssemblerBlocks, GeometricStiffnessPerElementAgainstGaussPoints) {
   sm.fill_geometric(P_q, B);
   EXPECT_LT(relative_difference(A, B), 1e-14);
 }
+
+// K = K_EI + K_G in one pass against the copy of K_EI followed by the block add, on a mesh
+// of two segments with different element lengths: the same doubles (the same additions in
+// the same order).
+TEST(AssemblerBlocks, OnePassStiffnessIsCopyPlusGeometric) {
+  fem::Section a, b;
+  a.E = b.E = 30.0e6;
+  a.area = 7.53;
+  b.area = 5.1;
+  a.I = 92.79;
+  b.I = 61.0;
+  const fem::Body body2(fem::make_mesh({{40.0, 13, 1.0}, {60.0, 29, 1.3}}), {a, b},
+                        {kinds()[0].grain, kinds()[0].grain}, {});
+  fem::StructuralMatrices sm(body2, fem::Field::lateral, fem::MassScheme::consistent, 5);
+  std::vector<double> P_e(static_cast<std::size_t>(body2.mesh().element_count()));
+  for (std::size_t e = 0; e < P_e.size(); ++e) P_e[e] = 6.0e4 * std::sin(0.3 * static_cast<double>(e)) + 2.0e3;
+  fem::SparseMatrix one = sm.assembler().zero_matrix(), two = one;
+  for (Eigen::Index i = 0; i < one.nonZeros(); ++i) one.valuePtr()[i] = 1e300;  // every value must be written
+  sm.stiffness_plus_geometric_per_element(P_e, one);
+  std::copy(sm.stiffness().valuePtr(), sm.stiffness().valuePtr() + sm.stiffness().nonZeros(), two.valuePtr());
+  sm.add_geometric_per_element(P_e, two);
+  for (Eigen::Index i = 0; i < one.nonZeros(); ++i) ASSERT_EQ(one.valuePtr()[i], two.valuePtr()[i]) << "value " << i;
+}
