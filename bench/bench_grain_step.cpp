@@ -197,7 +197,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> only;
   app.add_option("--grains", only,
                  "time only these cases (uniform, tapered, tapered-one, table, end-burner, port); the "
-                 "uniform grain is always timed, for the ratio");
+                 "uniform grain is always timed, for the ratio")
+      ->delimiter(',');
   // Shell-friendly case names, checked before anything runs.
   const std::vector<std::string> known{"uniform", "tapered", "tapered-one", "table", "end-burner", "port"};
   app.callback([&] {
