@@ -10,15 +10,20 @@ namespace {
 
 // out = M R over the compressed arrays (R has one or two columns; Eigen's general
 // sparse-dense product costs several times more at this size).
+// Column by column through raw pointers (R and out column-major, R.rows() rows): each entry
+// of out takes its terms in the order of the general loop, so the same doubles.
 void sparse_times(const SparseMatrix& M, const Eigen::MatrixXd& R, Eigen::MatrixXd& out) {
   out.setZero();
   const int* outer = M.outerIndexPtr();
   const int* inner = M.innerIndexPtr();
   const double* val = M.valuePtr();
-  const Eigen::Index nc = R.cols();
-  for (Eigen::Index j = 0; j < M.cols(); ++j) {
-    for (int k = outer[j]; k < outer[j + 1]; ++k) {
-      for (Eigen::Index c = 0; c < nc; ++c) out(inner[k], c) += val[k] * R(j, c);
+  const Eigen::Index n = R.rows();
+  for (Eigen::Index c = 0; c < R.cols(); ++c) {
+    const double* r = R.data() + c * n;
+    double* o = out.data() + c * n;
+    for (Eigen::Index j = 0; j < M.cols(); ++j) {
+      const double rj = r[j];
+      for (int k = outer[j]; k < outer[j + 1]; ++k) o[inner[k]] += val[k] * rj;
     }
   }
 }
