@@ -380,6 +380,7 @@ void StructuralMatrices::fill_mass(double t, std::span<const double> m_q, Sparse
   if (m_q.size() != xq_.size()) throw std::invalid_argument("fill_mass: wrong size of the Gauss-point mass");
   const Mesh& mesh = body_.mesh();
   const int nq = tables_.points();
+  // (G0.1) by the rule (G0.3) of docs/grains.md on each element.
   // The consistent mass of a single field goes straight from the sums to the value array:
   // the element's distinct entries (3 for the bar, 10 for the beam) and one run of values
   // per column (Assembler::add_block); other schemes and the frame go through the matrices.

@@ -1,4 +1,4 @@
-// Global stiffness K, mass M(t) and geometric stiffness K_G(P) of a body for one field.
+// K, M(t) and K_G(P) of a body for one field, and the line mass sampled at their Gauss points.
 #pragma once
 
 #include <span>
@@ -19,11 +19,15 @@ std::vector<double> element_gauss_points(const Mesh& mesh, const GaussRule& rule
 /// order of StructuralMatrices::quadrature_x()), each grain asked once per run of its
 /// elements (Grain::mass_at). The axial and lateral fields refill M(t) from the same values
 /// at the same times, so one sampler made by the transient's set-up and handed to both
-/// evaluates the grains once per step instead of once per field (dyn::FieldSystem).
+/// evaluates the grains once per step instead of once per field (dyn::FieldSystem). Used
+/// from one thread (the transient's), as the grains are.
 class LineMassSampler {
  public:
+  /// The Gauss points of `quadrature_points` per element on the body's mesh.
   LineMassSampler(const Body& body, int quadrature_points);
+  /// The body sampled (a system checks that it is its own).
   const Body& body() const { return body_; }
+  /// Gauss points per element.
   int quadrature_points() const { return nq_; }
   /// The Gauss points, element by element.
   const std::vector<double>& x() const { return x_; }
