@@ -34,7 +34,7 @@ void AxialSystem::update(double t) {
   if (rate2_ != 0.0) {
     // M x is the consistent load of the line density m x (exact for the linear bar), point
     // masses included; the relief takes its mean out, leaving m theta'^2 (x - x_cm).
-    f_spin_.noalias() = M_ * x_nodes_;
+    f_spin_.noalias() = mass() * x_nodes_;
     f_spin_ *= rate2_;
     f_spin_ += f_ext_;
     set_relieved_force(f_spin_);

@@ -69,8 +69,14 @@ FieldSystem::FieldSystem(const fem::Body& body, fem::Field field, fem::MassSchem
 
 void FieldSystem::update_mass(double t) {
   t_ = t;
-  // A separable mass needs no Gauss-point values (a combination of precomputed terms).
-  if (sm_.mass_is_separable()) {
+  // A separable mass needs no Gauss-point values (a combination of precomputed terms); a
+  // scaled constant one is not even formed until asked for (mass()): the integrators take
+  // it as a(t) M_1 (scaled_mass()), and on a large mesh the pass writing M is memory traffic.
+  mass_pending_ = false;
+  if (sm_.mass_is_scaled()) {
+    mass_scale_ = sm_.mass_scale(t);
+    mass_pending_ = true;
+  } else if (sm_.mass_is_separable()) {
     sm_.fill_mass(t, M_);
   } else {
     sm_.fill_mass(t, line_mass_->at(t), M_);
@@ -80,6 +86,24 @@ void FieldSystem::update_mass(double t) {
   // (paper 4.2; the m_C v_C terms of 3.13 and 3.25 vanish), so the inertia is m a only.
   if (mass_rate_term_) sm_.fill_mass_rate(t, C_);
   projection_current_ = false;
+}
+
+const SparseMatrix& FieldSystem::mass() const {
+  if (mass_pending_) {
+    // The values fill_mass writes for M = a M_1 (the same product, so the same doubles).
+    const double a = mass_scale_;
+    const double* m1 = sm_.unit_mass().valuePtr();
+    double* v = M_.valuePtr();
+    const Eigen::Index nnz = M_.nonZeros();
+    for (Eigen::Index i = 0; i < nnz; ++i) v[i] = a * m1[i];
+    mass_pending_ = false;
+  }
+  return M_;
+}
+
+SecondOrderSystem::ScaledMatrix FieldSystem::scaled_mass() const {
+  if (sm_.mass_is_scaled()) return {mass_scale_, &sm_.unit_mass()};
+  return {1.0, &mass()};
 }
 
 void FieldSystem::ensure_projection() const {
@@ -93,7 +117,7 @@ void FieldSystem::ensure_projection() const {
       G_.noalias() += a[k] * term_G_[k + 1];
     }
   } else {
-    sparse_times(M_, rigid_.vectors, MR_);
+    sparse_times(mass(), rigid_.vectors, MR_);
     G_.noalias() = rigid_.vectors.transpose() * MR_;
   }
   G_ldlt_.compute(G_);

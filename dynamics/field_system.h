@@ -24,7 +24,10 @@ class FieldSystem : public SecondOrderSystem {
               bool mass_rate_term, std::shared_ptr<fem::LineMassSampler> line_mass = nullptr);
 
   Eigen::Index size() const override { return sm_.size(); }
-  const SparseMatrix& mass() const override { return M_; }
+  /// M(t), formed on first use after an update when the mass is a scaled constant matrix.
+  const SparseMatrix& mass() const override;
+  /// {a(t), M_1} when M(t) = a(t) M_1 (fem::StructuralMatrices::mass_is_scaled), else {1, M}.
+  ScaledMatrix scaled_mass() const override;
   const SparseMatrix& damping() const override { return C_; }
   const SparseMatrix& stiffness() const override { return K_; }
   const Eigen::VectorXd& force() const override { return f_; }
@@ -64,7 +67,8 @@ class FieldSystem : public SecondOrderSystem {
 
   fem::StructuralMatrices sm_;
   fem::RigidBasis rigid_;
-  SparseMatrix M_, C_, K_;
+  mutable SparseMatrix M_;  // formed lazily from mass_scale_ when mass_pending_ (mass())
+  SparseMatrix C_, K_;
   Eigen::VectorXd f_;
   double t_ = 0.0;
 
@@ -74,6 +78,8 @@ class FieldSystem : public SecondOrderSystem {
   void ensure_projection() const;
 
   bool mass_rate_term_;
+  double mass_scale_ = 1.0;            // a(t) of M = a(t) M_1 at the last update
+  mutable bool mass_pending_ = false;  // M_ not yet formed for the last update
   std::shared_ptr<fem::LineMassSampler> line_mass_;
   mutable bool projection_current_ = false;
   // With a separable mass (fem::StructuralMatrices::mass_is_separable) M R and R^T M R are

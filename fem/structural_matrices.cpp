@@ -187,6 +187,26 @@ void StructuralMatrices::precompute_fast_paths() {
   }
   mass_coef_.assign(mass_terms_.size(), 0.0);
   rate_coef_.assign(mass_terms_.size(), 0.0);
+  const std::size_t nnz = static_cast<std::size_t>(U.nonZeros());
+  if (constant_is_zero_ && mass_terms_.size() == 1 && mass_terms_[0].lo == 0 && mass_terms_[0].values.size() == nnz) {
+    unit_mass_ = assembler_.zero_matrix();
+    std::copy(mass_terms_[0].values.begin(), mass_terms_[0].values.end(), unit_mass_.valuePtr());
+    mass_is_scaled_ = true;
+  }
+}
+
+void StructuralMatrices::update_mass_coefficients(double t) {
+  for (std::size_t k = 0; k < mass_terms_.size(); ++k) {
+    const MassTerm& term = mass_terms_[k];
+    const Grain& g = body_.segment_grain(term.segment);
+    mass_coef_[k] = term.uniform ? body_.section(term.segment).case_mass + g.mass(0.0, t) : g.time_factor(t);
+  }
+}
+
+double StructuralMatrices::mass_scale(double t) {
+  if (!mass_is_scaled_) throw std::logic_error("mass_scale: the mass is not a scaled constant matrix");
+  update_mass_coefficients(t);
+  return mass_coef_[0];
 }
 
 void StructuralMatrices::mass_term(int k, SparseMatrix& A) const {
@@ -334,11 +354,7 @@ void StructuralMatrices::fill_line_mass(double t, Density&& density, bool split,
 
 void StructuralMatrices::fill_mass(double t, SparseMatrix& M) {
   if (separable_mass_) {
-    for (std::size_t k = 0; k < mass_terms_.size(); ++k) {
-      const MassTerm& term = mass_terms_[k];
-      const Grain& g = body_.segment_grain(term.segment);
-      mass_coef_[k] = term.uniform ? body_.section(term.segment).case_mass + g.mass(0.0, t) : g.time_factor(t);
-    }
+    update_mass_coefficients(t);
     double* v = M.valuePtr();
     const std::size_t nnz = static_cast<std::size_t>(M.nonZeros());
     if (mass_terms_.size() == 1 && mass_terms_[0].lo == 0 && mass_terms_[0].values.size() == nnz) {

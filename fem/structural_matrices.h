@@ -81,6 +81,15 @@ class StructuralMatrices {
   /// the scheme linear in m or the segment's m(x, t) a scaled fixed profile. fill_mass and
   /// fill_mass_rate are then one combination of precomputed value arrays, no quadrature.
   bool mass_is_separable() const { return separable_mass_; }
+  /// True when M(t) = a(t) M_1 exactly: a separable mass of one term over the whole pattern
+  /// and no constant part (one segment, no point masses). fill_mass then writes a M_1, and a
+  /// caller that can use the scaled matrix itself need not form M (mass_scale, unit_mass).
+  bool mass_is_scaled() const { return mass_is_scaled_; }
+  /// a(t) of M(t) = a(t) M_1 (mass_is_scaled() only); also sets mass_coefficients() as
+  /// fill_mass(t, ...) would.
+  double mass_scale(double t);
+  /// M_1 of M(t) = a(t) M_1 (mass_is_scaled() only; empty otherwise).
+  const SparseMatrix& unit_mass() const { return unit_mass_; }
   /// Number of the time-dependent terms M_k (0 when the mass is not separable).
   int mass_term_count() const { return static_cast<int>(mass_terms_.size()); }
   /// Writes M_0 (k = -1) or M_k (0 <= k < mass_term_count()) into A's values (A on the pattern).
@@ -152,6 +161,8 @@ class StructuralMatrices {
   // t; false when there are none.
   bool add_point_rates(int e, double t, ElementMass& out) const;
   void precompute_fast_paths();
+  // a_k(t) of the separable mass into mass_coef_.
+  void update_mass_coefficients(double t);
   // Adds the field's element matrix from its bar and beam parts into A's values.
   void add_element(int e, const Mat2& bar, const Mat4& beam, SparseMatrix& A) const;
 
@@ -176,6 +187,8 @@ class StructuralMatrices {
     std::vector<double> values;
   };
   bool separable_mass_ = false;
+  bool mass_is_scaled_ = false;
+  SparseMatrix unit_mass_;  // M_1 when mass_is_scaled_
   bool constant_is_zero_ = true;
   std::vector<double> mass_constant_;  // M_0's values, pattern order
   std::vector<MassTerm> mass_terms_;

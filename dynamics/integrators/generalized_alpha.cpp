@@ -164,7 +164,8 @@ void GeneralizedAlpha::step(double& t, double dt) {
   } else {
     subtract_product(system_.stiffness(), u_, rhs_);
   }
-  solver_.set_matrix(1.0, system_.mass(), damped ? c_c : 0.0, system_.damping(), c_k, system_.stiffness());
+  const SecondOrderSystem::ScaledMatrix M = system_.scaled_mass();
+  solver_.set_matrix(M.scale, *M.matrix, damped ? c_c : 0.0, system_.damping(), c_k, system_.stiffness());
   solver_.solve(rhs_, x_);
   u_ += c_k * x_;
   v_ += c_c * x_;

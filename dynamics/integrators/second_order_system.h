@@ -25,6 +25,15 @@ class SecondOrderSystem {
   /// outerIndex/innerIndex arrays, full symmetric storage), so combinations are formed on the
   /// value arrays.
   virtual const SparseMatrix& mass() const = 0;
+  /// M = scale * matrix at the last update time (same pattern as mass()).
+  struct ScaledMatrix {
+    double scale = 1.0;
+    const SparseMatrix* matrix = nullptr;
+  };
+  /// M as a scale times a matrix: {1, &mass()} unless the system's mass is a constant matrix
+  /// scaled in time, which spares the integrators a pass forming M (a system may then form
+  /// mass() only when asked for it).
+  virtual ScaledMatrix scaled_mass() const { return {1.0, &mass()}; }
   /// Damping matrix C at the last update time (same pattern as mass()).
   virtual const SparseMatrix& damping() const = 0;
   /// Stiffness matrix K at the last update time (same pattern as mass()).

@@ -60,3 +60,7 @@ vmbeam_add_test(dynamics_separable_mass_tests LABEL unit
 vmbeam_add_test(dynamics_shared_line_mass_tests LABEL unit
   SOURCES test_shared_line_mass.cpp
   LIBS vmbeam_dynamics)
+# A mass that is a constant matrix scaled in time: the integrators take a(t) M_1, M formed on use.
+vmbeam_add_test(dynamics_scaled_mass_tests LABEL unit
+  SOURCES test_scaled_mass.cpp
+  LIBS vmbeam_dynamics)
