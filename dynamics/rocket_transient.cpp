@@ -6,16 +6,19 @@
 #include <optional>
 #include <string>
 
+#include "dynamics/integrators/pattern_ops.h"
 #include "numerics/number_text.h"
 
 namespace vmbeam::dyn {
 
 namespace {
 
-// 1/2 w' A w without a temporary.
-double quadratic(const SparseMatrix& A, const Eigen::VectorXd& w, Eigen::VectorXd& scratch) {
-  scratch.noalias() = A * w;
-  return 0.5 * w.dot(scratch);
+// 1/2 w' A w, by columns over contiguous values (an output row asks for four of these).
+double quadratic(const SparseMatrix& A, const Eigen::VectorXd& w) { return 0.5 * quadratic_form(A, w); }
+
+// The same for the mass, as the system holds it (a scaled constant matrix is not formed).
+double quadratic(const SecondOrderSystem::ScaledMatrix& M, const Eigen::VectorXd& w) {
+  return 0.5 * M.scale * quadratic_form(*M.matrix, w);
 }
 
 // The axial displacement of the bar elements at body coordinate x (linear in each element).
@@ -74,7 +77,6 @@ TransientStats run_transient(AxialSystem& axial, LateralSystem& lateral, const E
 
   // Work vectors sized once: nothing below allocates inside a step.
   Eigen::VectorXd u_el(axial.size()), v_el(axial.size()), y_el(lateral.size()), w_el(lateral.size());
-  Eigen::VectorXd sa(axial.size()), sl(lateral.size());
   std::vector<double> P;
   P.reserve(axial.matrices().body().mesh().element_count());
   OutputClock clock(opt.t_end, opt.output_every, opt.shape_times);
@@ -85,7 +87,7 @@ TransientStats run_transient(AxialSystem& axial, LateralSystem& lateral, const E
   const double L = axial.matrices().body().length();
   const double EA = axial.matrices().body().section(0).EA();
   const double F = axial.peak_end_force(opt.t_end).first;
-  const double energy_scale = std::max(F * F * L / EA + quadratic(lateral.stiffness(), y0, sl), 1e-300);
+  const double energy_scale = std::max(F * F * L / EA + quadratic(lateral.stiffness(), y0), 1e-300);
 
   TransientStats stats;
   stats.dt_min = std::numeric_limits<double>::infinity();
@@ -121,8 +123,8 @@ TransientStats run_transient(AxialSystem& axial, LateralSystem& lateral, const E
     view.rigid_case = &rigid;
     view.planar = planar_flight ? &planar : nullptr;
     view.theta0 = planar_flight ? flight->theta0() : opt.theta0;
-    view.energy = quadratic(axial.stiffness(), u_el, sa) + quadratic(axial.mass(), v_el, sa) +
-                  quadratic(lateral.stiffness(), y_el, sl) + quadratic(lateral.mass(), w_el, sl);
+    view.energy = quadratic(axial.stiffness(), u_el) + quadratic(axial.scaled_mass(), v_el) +
+                  quadratic(lateral.stiffness(), y_el) + quadratic(lateral.scaled_mass(), w_el);
     if (!std::isfinite(view.energy) || view.energy > opt.divergence_factor * energy_scale) {
       throw DivergenceError("the solution diverged at t = " + numerics::number_text(t) + " (energy " +
                             numerics::number_text(view.energy) + "); reduce solver.dt");

@@ -140,14 +140,16 @@ void subtract_symmetric_products(const SparseMatrix& A, const Eigen::VectorXd& x
 }
 
 double quadratic_form(const SparseMatrix& A, const Eigen::VectorXd& x) {
-  const int* outer = A.outerIndexPtr();
-  const int* inner = A.innerIndexPtr();
-  const double* val = A.valuePtr();
+  // sum_j x_j (a_j . x) over the columns a_j: x' A' x = x' A x for any A.
+  const int* __restrict outer = A.outerIndexPtr();
+  const int* __restrict inner = A.innerIndexPtr();
+  const double* __restrict val = A.valuePtr();
+  const double* __restrict xs = x.data();
   double sum = 0.0;
-  for (Eigen::Index j = 0; j < A.cols(); ++j) {
-    double column = 0.0;
-    for (int k = outer[j]; k < outer[j + 1]; ++k) column += val[k] * x[inner[k]];
-    sum += column * x[j];
+  const int n = static_cast<int>(A.cols());
+  for (int j = 0; j < n; ++j) {
+    const int begin = outer[j], end = outer[j + 1];
+    if (begin != end) sum += column_dot(inner, val, begin, end, xs) * xs[j];
   }
   return sum;
 }

@@ -72,5 +72,19 @@ TEST(IntegratorsPatternOps, RowFormOfANonSymmetricMatrixIsTheTransposeProduct) {
   EXPECT_GT((rows - product).cwiseAbs().maxCoeff(), 0.1);
 }
 
+// x' A x by columns against the dense product, for a symmetric and a non-symmetric A (the
+// identity x' A' x = x' A x holds for any A): 1e-15 of sum |x_i a_ij x_j|.
+TEST(IntegratorsPatternOps, QuadraticFormAgreesWithDense) {
+  for (bool symmetric : {true, false}) {
+    const int n = 33;
+    const SparseMatrix A = band(n, 3, symmetric);
+    const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(n, -2.0, 1.0).array().cos();
+    const Eigen::MatrixXd D(A);
+    const double exact = x.dot(D * x);
+    const double scale = x.cwiseAbs().dot(D.cwiseAbs() * x.cwiseAbs());
+    EXPECT_NEAR(quadratic_form(A, x), exact, 1e-15 * scale) << symmetric;
+  }
+}
+
 }  // namespace
 }  // namespace vmbeam::dyn
