@@ -127,7 +127,10 @@ int BandedFactor::factorize(const Eigen::SparseMatrix<double>& A) {
     if (info != 0 && split_ > 0) {
       // The twisted order's failed pivot is not LAPACK's (the first leading minor that is not
       // positive definite): factor again in the natural order for that index. A matrix that
-      // factors there after all (a borderline pivot) is solved with that factor.
+      // factors there after all (a borderline pivot) is solved with that factor. The band is
+      // cleared first: past a zero pivot the twisted chains wrote 0 * inf into the places
+      // outside the pattern, which a reload of the pattern's places would leave.
+      std::fill(ab_.begin(), ab_.end(), 0.0);
       for (std::size_t k = 0; k < entries; ++k) ab[dst[k]] = a[src[k]];
       info = factor_kernel(0);
     }

@@ -98,6 +98,22 @@ TEST(NumericsBandedFactor, IndefiniteBandReportsItsPivot) {
   }
 }
 
+// An exactly zero pivot where the twisted order starts its bottom chain (the last row): the
+// reciprocal is infinite there, and the natural-order retry must not read what that chain
+// left in the band's empty places (0 * inf) but report LAPACK's pivot, the last one.
+TEST(NumericsBandedFactor, ZeroPivotInTheBottomChainReportsLapacksPivot) {
+  for (int kd : {1, 3}) {
+    SparseMatrix A = spd_band(30, kd, true);
+    A.coeffRef(29, 29) = 0.0;
+    BandedFactor f, lapack;
+    const auto kind = kd == 1 ? BandedFactor::Kind::tridiagonal : BandedFactor::Kind::cholesky;
+    f.analyze(A, kind);
+    lapack.analyze(A, kind, BandedFactor::Kernel::lapack);
+    EXPECT_EQ(lapack.factorize(A), 30) << "kd " << kd;
+    EXPECT_EQ(f.factorize(A), 30) << "kd " << kd;
+  }
+}
+
 // A general band through dgbtrf and KLU against Eigen's dense LU.
 TEST(NumericsBandedFactor, GeneralBandLuAndKlu) {
   const int n = 40;
