@@ -7,6 +7,32 @@
 
 namespace vmbeam::fem {
 
+namespace {
+
+// int d(x) (1, x, x^2) dx of a line density d(e, x) (mass or its rate) over the elements,
+// each piece on which the grain is smooth with the whole rule: a burning front inside an
+// element would otherwise cost O(h) and make M(t) jump as it crosses a Gauss point.
+template <class Density>
+Body::MassMoments line_moments(const Body& body, double t, const numerics::GaussRule& rule, Density&& d) {
+  Body::MassMoments m;
+  const Mesh& mesh = body.mesh();
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    const double x0 = mesh.x[mesh.elements[e].n0];
+    for_each_smooth_piece(body.element_grain(e), x0, mesh.x[mesh.elements[e].n1], t, [&](double a, double b) {
+      for (int q = 0; q < rule.size(); ++q) {
+        const double x = a + 0.5 * (b - a) * (rule.points[q] + 1.0);
+        const double dm = d(e, x) * rule.weights[q] * 0.5 * (b - a);
+        m.mass += dm;
+        m.first += dm * x;
+        m.second += dm * x * x;
+      }
+    });
+  }
+  return m;
+}
+
+}  // namespace
+
 Body::Body(Mesh mesh, std::vector<Section> sections,
            std::vector<std::shared_ptr<const Grain>> grains, std::vector<PointMass> points)
     : mesh_(std::move(mesh)),
@@ -68,22 +94,8 @@ Body::MassMoments Body::mass_moments(double t, int quadrature_points) const {
     }
     return mm;
   }
-  const numerics::GaussRule& rule = numerics::gauss_legendre(quadrature_points);
-  MassMoments mm;
-  for (int e = 0; e < mesh_.element_count(); ++e) {
-    const double x0 = mesh_.x[mesh_.elements[e].n0];
-    // Each piece on which the grain is smooth gets the whole rule: a burning front inside the
-    // element would otherwise cost O(h) and make M(t) jump as it crosses a Gauss point.
-    for_each_smooth_piece(element_grain(e), x0, mesh_.x[mesh_.elements[e].n1], t, [&](double a, double b) {
-      for (int q = 0; q < rule.size(); ++q) {
-        const double x = a + 0.5 * (b - a) * (rule.points[q] + 1.0);
-        const double dm = line_mass(e, x, t) * rule.weights[q] * 0.5 * (b - a);
-        mm.mass += dm;
-        mm.first += dm * x;
-        mm.second += dm * x * x;
-      }
-    });
-  }
+  MassMoments mm = line_moments(*this, t, numerics::gauss_legendre(quadrature_points),
+                                [&](int e, double x) { return line_mass(e, x, t); });
   for (const auto& p : points_) {
     mm.mass += p.mass;
     mm.first += p.mass * p.x;
@@ -95,20 +107,8 @@ Body::MassMoments Body::mass_moments(double t, int quadrature_points) const {
 double Body::mass_rate(double t, int quadrature_points) const { return rate_moments(t, quadrature_points).mass; }
 
 Body::MassMoments Body::rate_moments(double t, int quadrature_points) const {
-  const numerics::GaussRule& rule = numerics::gauss_legendre(quadrature_points);
-  MassMoments r;
-  for (int e = 0; e < mesh_.element_count(); ++e) {
-    const double x0 = mesh_.x[mesh_.elements[e].n0];
-    for_each_smooth_piece(element_grain(e), x0, mesh_.x[mesh_.elements[e].n1], t, [&](double a, double b) {
-      for (int q = 0; q < rule.size(); ++q) {
-        const double x = a + 0.5 * (b - a) * (rule.points[q] + 1.0);
-        const double d = line_mass_rate(e, x, t) * rule.weights[q] * 0.5 * (b - a);
-        r.mass += d;
-        r.first += d * x;
-        r.second += d * x * x;
-      }
-    });
-  }
+  MassMoments r = line_moments(*this, t, numerics::gauss_legendre(quadrature_points),
+                               [&](int e, double x) { return line_mass_rate(e, x, t); });
   // A burning front's rate is concentrated at the front (fem::PointRate).
   for (const auto& g : grains_) {
     for (int k = 0; k < g->point_rate_count(); ++k) {

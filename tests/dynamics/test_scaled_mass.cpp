@@ -12,19 +12,11 @@
 #include "fem/grain.h"
 #include "fem/structural_matrices.h"
 #include "fluid/flow_model.h"
+#include "tests/support/paper_flow.h"
 
 using namespace vmbeam;
 
 namespace {
-
-fluid::FlowModel flow() {
-  fluid::FlowModel f;
-  f.pressure = std::make_shared<fluid::ConstantPressure>(2000.0);
-  f.nozzle = {36.4, 18.2};
-  f.thrust_model = fluid::NozzleCoefficient{0.236};
-  f.validate();
-  return f;
-}
 
 fem::Section section(double case_mass) {
   fem::Section s;
@@ -54,7 +46,7 @@ void expect_scaled_mass_exact(const dyn::FieldSystem& system, const fem::Structu
 TEST(ScaledMass, OneSegmentWithoutPointMassesIsAScaledConstantMatrix) {
   const fem::Body body(fem::make_mesh({{100.0, 23, 1.2}}), {section(0.002)},
                        {std::make_shared<fem::UniformGrain>(0.011, 0.004)}, {});
-  const dyn::RocketLoads loads(body, flow());
+  const dyn::RocketLoads loads(body, test::paper_flow());
   dyn::AxialSystem axial(body, fem::MassScheme::consistent, 5, loads, false);
   dyn::LateralSystem lateral(body, fem::MassScheme::consistent, 5, loads, dyn::LateralForceModel{}, false);
   const Eigen::VectorXd u = Eigen::VectorXd::Zero(axial.size());
@@ -74,7 +66,7 @@ TEST(ScaledMass, OneSegmentWithoutPointMassesIsAScaledConstantMatrix) {
 TEST(ScaledMass, APointMassKeepsThePlainMatrix) {
   const fem::Body body(fem::make_mesh({{100.0, 20, 1.0}}), {section(0.0)},
                        {std::make_shared<fem::UniformGrain>(0.011, 0.004)}, {{0.2, 0.0, 20.0}});
-  const dyn::RocketLoads loads(body, flow());
+  const dyn::RocketLoads loads(body, test::paper_flow());
   dyn::AxialSystem axial(body, fem::MassScheme::consistent, 5, loads, false);
   EXPECT_FALSE(axial.matrices().mass_is_scaled());
   axial.update(0.5);

@@ -13,6 +13,7 @@
 #include "fem/structural_matrices.h"
 #include "fem/tapered_grain.h"
 #include "fluid/flow_model.h"
+#include "tests/support/paper_flow.h"
 
 using namespace vmbeam;
 
@@ -42,15 +43,6 @@ class CountingGrain final : public fem::Grain {
  private:
   fem::TaperedGrain g_;
 };
-
-fluid::FlowModel flow() {
-  fluid::FlowModel f;
-  f.pressure = std::make_shared<fluid::ConstantPressure>(2000.0);
-  f.nozzle = {36.4, 18.2};
-  f.thrust_model = fluid::NozzleCoefficient{0.236};
-  f.validate();
-  return f;
-}
 
 fem::Body body(std::shared_ptr<const fem::Grain> g) {
   fem::Section s;
@@ -85,7 +77,7 @@ struct Fields {
 TEST(SharedLineMass, GrainEvaluatedOncePerTimeForBothFields) {
   auto grain = std::make_shared<CountingGrain>();
   const fem::Body b = body(grain);
-  const dyn::RocketLoads loads(b, flow());
+  const dyn::RocketLoads loads(b, test::paper_flow());
   Fields shared(b, loads, std::make_shared<fem::LineMassSampler>(b, kPoints));
   Fields own(b, loads, nullptr);
   ASSERT_EQ(shared.axial.line_mass_sampler(), shared.lateral.line_mass_sampler());
@@ -112,7 +104,7 @@ TEST(SharedLineMass, GrainEvaluatedOncePerTimeForBothFields) {
 // and the highest-frequency bound reads the same values.
 TEST(SharedLineMass, SameMatricesAsEachFieldAlone) {
   const fem::Body b = body(std::make_shared<fem::TaperedGrain>(-0.5 * kL, 0.5 * kL, 0.014, 0.006, 2.5, 3.0));
-  const dyn::RocketLoads loads(b, flow());
+  const dyn::RocketLoads loads(b, test::paper_flow());
   Fields shared(b, loads, std::make_shared<fem::LineMassSampler>(b, kPoints));
   Fields own(b, loads, nullptr);
   for (double t : {0.0, 0.9, 2.6, 2.733, 2.99}) {
@@ -133,7 +125,7 @@ TEST(SharedLineMass, SameMatricesAsEachFieldAlone) {
 TEST(SharedLineMass, SamplerOfAnotherBodyOrRuleIsRefused) {
   const fem::Body b = body(std::make_shared<CountingGrain>());
   const fem::Body other = body(std::make_shared<CountingGrain>());
-  const dyn::RocketLoads loads(b, flow());
+  const dyn::RocketLoads loads(b, test::paper_flow());
   EXPECT_THROW(dyn::AxialSystem(b, fem::MassScheme::consistent, kPoints, loads, false,
                                 std::make_shared<fem::LineMassSampler>(b, 3)),
                std::invalid_argument);
