@@ -3,12 +3,89 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 
 #include "apps/field_sampling.h"
 #include "apps/model_builder.h"
 #include "numerics/csv_text.h"
 
 namespace vmbeam::app {
+
+namespace {
+
+// 10^k for k = 0 .. 27: exact in the x87 extended format (5^27 < 2^64).
+constexpr long double kPow10[28] = {1e0L,  1e1L,  1e2L,  1e3L,  1e4L,  1e5L,  1e6L,  1e7L,  1e8L,  1e9L,
+                                    1e10L, 1e11L, 1e12L, 1e13L, 1e14L, 1e15L, 1e16L, 1e17L, 1e18L, 1e19L,
+                                    1e20L, 1e21L, 1e22L, 1e23L, 1e24L, 1e25L, 1e26L, 1e27L};
+
+// |x| 10^k with one rounding of the 64-bit significand (relative error below 2^-64).
+long double scaled(double a, int k) { return k >= 0 ? a * kPow10[k] : a / kPow10[-k]; }
+
+// The twelve decimal digits of n (10^11 <= n < 10^12) into d[0..11].
+void twelve_digits(char* d, std::uint64_t n) {
+  for (int i = 11; i >= 0; --i) {
+    d[i] = static_cast<char>('0' + n % 10);
+    n /= 10;
+  }
+}
+
+}  // namespace
+
+char* history_number_text(char* first, double x) {
+  constexpr int P = 12;
+  const double a = std::abs(x);
+  if (!(a >= 1e-15 && a < 1e38)) return numerics::general_text(first, x, P);  // zero, tiny, huge, nan
+  // X = floor(log10 a) is E or E + 1 for E = floor((e2 - 1) log10 2), a in [2^(e2-1), 2^e2).
+  int e2 = 0;
+  std::frexp(a, &e2);
+  int X = static_cast<int>(std::floor((e2 - 1) * 0.30102999566398120));
+  long double y = scaled(a, P - 1 - X);
+  if (y >= 1e12L) y = scaled(a, P - 1 - ++X);
+  // y is within 1e12 * 2^-63 < 2e-7 of the exact a 10^(11 - X): round half to even is only
+  // in doubt within that of a tie, and printf rounds the exact value; leave those to it.
+  auto n = static_cast<std::uint64_t>(y);
+  const long double frac = y - static_cast<long double>(n);
+  if (std::abs(frac - 0.5L) < 1e-6L) return numerics::general_text(first, x, P);
+  if (frac > 0.5L) ++n;
+  if (n >= 1000000000000ULL) {  // 999999999999.5 and up rounds to 10^12
+    n /= 10;
+    ++X;
+  }
+  if (n < 100000000000ULL) return numerics::general_text(first, x, P);  // not reached
+  char d[P];
+  twelve_digits(d, n);
+  int len = P;  // significant digits left once the trailing zeros are dropped (%g, no '#')
+  while (len > 1 && d[len - 1] == '0') --len;
+  char* out = first;
+  if (x < 0) *out++ = '-';
+  if (X >= -4 && X < P) {  // %f with P - 1 - X decimals
+    if (X >= 0) {
+      for (int i = 0; i <= X; ++i) *out++ = d[i];
+      if (len > X + 1) {
+        *out++ = '.';
+        for (int i = X + 1; i < len; ++i) *out++ = d[i];
+      }
+    } else {
+      *out++ = '0';
+      *out++ = '.';
+      for (int i = 0; i < -X - 1; ++i) *out++ = '0';
+      for (int i = 0; i < len; ++i) *out++ = d[i];
+    }
+  } else {  // %e with P - 1 decimals: d.ddde+XX
+    *out++ = d[0];
+    if (len > 1) {
+      *out++ = '.';
+      for (int i = 1; i < len; ++i) *out++ = d[i];
+    }
+    *out++ = 'e';
+    *out++ = X < 0 ? '-' : '+';
+    const int e = std::abs(X);  // below 100 in this range
+    *out++ = static_cast<char>('0' + e / 10);
+    *out++ = static_cast<char>('0' + e % 10);
+  }
+  return out;
+}
 
 HistorySink::HistorySink(const OutputFolder& folder, std::string name) : HistorySink(folder, std::move(name), false) {}
 
@@ -37,7 +114,7 @@ void HistorySink::add(const HistoryRow& row) { write(row, {}); }
 
 void HistorySink::write(const HistoryRow& row, std::span<const double> extra) {
   // history_values' columns and then the extra ones, at the stream's 12 digits, formatted by
-  // std::to_chars on the stack and written once: a row costs a small part of a step even
+  // history_number_text on the stack and written once: a row costs a small part of a step even
   // with output.every = 1 (docs/benchmark.md, "The output row").
   constexpr std::size_t max_values = 19 + 5;
   std::array<double, max_values> vals;
@@ -46,7 +123,12 @@ void HistorySink::write(const HistoryRow& row, std::span<const double> extra) {
   std::copy(base.begin(), base.end(), vals.begin());
   std::copy_n(extra.begin(), n - base.size(), vals.begin() + base.size());
   char text[max_values * (numerics::general_text_max + 1) + 1];
-  const char* end = numerics::csv_line_text(text, std::span<const double>(vals.data(), n), 12);
+  char* end = text;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) *end++ = ',';
+    end = history_number_text(end, vals[i]);
+  }
+  *end++ = '\n';
   file_.write(std::string_view(text, static_cast<std::size_t>(end - text)));
 }
 

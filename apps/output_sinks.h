@@ -16,8 +16,15 @@
 #include "fem/body.h"
 #include "fem/quasi_static_force.h"
 #include "fluid/gas.h"
+#include "numerics/csv_text.h"
 
 namespace vmbeam::app {
+
+/// Writes x as printf's "%.12g" (the digits of a std::ostream at precision 12) into
+/// [first, first + numerics::general_text_max) and returns the end: numerics::general_text's
+/// text at precision 12, by a scaled 64-bit integer for 1e-15 <= |x| < 1e38 away from a
+/// rounding tie, and by general_text otherwise (history rows, docs/benchmark.md "The output row").
+char* history_number_text(char* first, double x);
 
 /// One set of files in the verb's staging folder. observe() may be called at every output
 /// time; close() completes the files (after it nothing is written) before the folder commits.

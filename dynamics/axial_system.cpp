@@ -65,4 +65,11 @@ void AxialSystem::element_forces(const Eigen::VectorXd& u, std::vector<double>& 
   for (std::size_t e = 0; e < stiffness_.size(); ++e) P[e] = k[e] * (u[n1_[e]] - u[n0_[e]]);
 }
 
+double AxialSystem::strain_energy(const Eigen::VectorXd& u, const std::vector<double>& P) const {
+  // K = sum_e (EA/h)_e [1 -1; -1 1] of the linear bars, so u' K u = sum_e P_e (u_n1 - u_n0).
+  double sum = 0.0;
+  for (std::size_t e = 0; e < P.size(); ++e) sum += P[e] * (u[n1_[e]] - u[n0_[e]]);
+  return 0.5 * sum;
+}
+
 }  // namespace vmbeam::dyn

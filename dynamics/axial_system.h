@@ -27,6 +27,11 @@ class AxialSystem final : public FieldSystem {
   std::pair<double, double> peak_end_force(double t_end) const;
   /// The axial force P = EA u_x of each element for the displacement u (5.11).
   void element_forces(const Eigen::VectorXd& u, std::vector<double>& P) const;
+  using FieldSystem::strain_energy;
+  /// 1/2 u' K u from the element forces P that element_forces gave for u: the bars' sum
+  /// 1/2 sum_e P_e (u_n1 - u_n0), one product per element instead of the form over K; a
+  /// rigid translation drops out, so u may be the field before its rigid part is removed.
+  double strain_energy(const Eigen::VectorXd& u, const std::vector<double>& P) const;
   /// The rotation rate of the body axes used by the next update (planar flight): the
   /// centrifugal load m(x, t) theta'^2 (x - x_cm) joins the end forces (docs/planar.md P.11).
   void set_rotation_rate(double theta_dot) { rate2_ = theta_dot * theta_dot; }

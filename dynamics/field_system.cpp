@@ -1,5 +1,7 @@
 #include "dynamics/field_system.h"
 
+#include "dynamics/integrators/pattern_ops.h"
+
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
@@ -28,6 +30,13 @@ void sparse_times(const SparseMatrix& M, const Eigen::MatrixXd& R, Eigen::Matrix
   }
 }
 
+// 1/2 x' M x of the mass as the system holds it (a scaled constant matrix is not formed).
+// The full form by columns: on these chains' short columns it is faster than one over the
+// upper triangle, whose per-column set-up costs more than the products it saves.
+double mass_form(const SecondOrderSystem::ScaledMatrix& M, const Eigen::VectorXd& x) {
+  return 0.5 * M.scale * quadratic_form(*M.matrix, x);
+}
+
 }  // namespace
 
 FieldSystem::FieldSystem(const fem::Body& body, fem::Field field, fem::MassScheme scheme,
@@ -45,7 +54,9 @@ FieldSystem::FieldSystem(const fem::Body& body, fem::Field field, fem::MassSchem
       G_(rigid_.vectors.cols(), rigid_.vectors.cols()),
       G_ldlt_(rigid_.vectors.cols()),
       rigid_coef_(rigid_.vectors.cols()),
-      rigid_scratch_(rigid_.vectors.cols()) {
+      rigid_scratch_(rigid_.vectors.cols()),
+      rigid_rhs_(rigid_.vectors.cols()),
+      elastic_scratch_(sm_.size()) {
   if (&line_mass_->body() != &body || line_mass_->quadrature_points() != quadrature_points)
     throw std::invalid_argument("field system: the line-mass sampler belongs to another body or Gauss rule");
   bounds0_ = sm_.element_eigen_bounds(0.0);
@@ -140,12 +151,61 @@ void FieldSystem::remove_rigid(const Eigen::VectorXd& w, Eigen::VectorXd& elasti
   remove_rigid(w, elastic, rigid_scratch_);
 }
 
+namespace {
+
+// A field at rest and undeformed (the lateral field of a deck with no side load, gimbal or
+// initial shape stays exactly zero): its rigid coordinates, elastic part and energies are
+// zero, the same doubles the products would give, at the cost of a look at its first value.
+bool all_zero(const Eigen::VectorXd& w) {
+  return std::all_of(w.data(), w.data() + w.size(), [](double v) { return v == 0.0; });
+}
+
+}  // namespace
+
 void FieldSystem::remove_rigid(const Eigen::VectorXd& w, Eigen::VectorXd& elastic, Eigen::VectorXd& rigid) const {
+  if (all_zero(w)) {
+    rigid.setZero();
+    elastic.setZero();
+    return;
+  }
+  rigid_coordinates(w, rigid_rhs_, rigid);
+  subtract_rigid(w, rigid, elastic);
+}
+
+void FieldSystem::rigid_coordinates(const Eigen::VectorXd& w, Eigen::VectorXd& b, Eigen::VectorXd& c) const {
   ensure_projection();
-  rigid.noalias() = MR_.transpose() * w;
-  G_ldlt_.solveInPlace(rigid);
+  // One or two columns: dot products, not the general matrix-vector product's set-up.
+  for (Eigen::Index k = 0; k < MR_.cols(); ++k) b[k] = MR_.col(k).dot(w);
+  if (b.size() == 1) {
+    c[0] = b[0] / G_(0, 0);  // what the 1 x 1 LDL^T solve divides by
+  } else {
+    c = b;
+    G_ldlt_.solveInPlace(c);
+  }
+}
+
+void FieldSystem::subtract_rigid(const Eigen::VectorXd& w, const Eigen::VectorXd& c, Eigen::VectorXd& elastic) const {
   elastic = w;
-  elastic.noalias() -= rigid_.vectors * rigid;
+  for (Eigen::Index k = 0; k < c.size(); ++k) elastic.noalias() -= c[k] * rigid_.vectors.col(k);
+}
+
+double FieldSystem::strain_energy(const Eigen::VectorXd& elastic) const {
+  if (all_zero(elastic)) return 0.0;
+  return 0.5 * quadratic_form(K_, elastic);
+}
+
+double FieldSystem::elastic_kinetic_energy(const Eigen::VectorXd& w, Eigen::VectorXd& rigid) const {
+  if (all_zero(w)) {
+    rigid.setZero();
+    return 0.0;
+  }
+  rigid_coordinates(w, rigid_rhs_, rigid);
+  const SecondOrderSystem::ScaledMatrix M = scaled_mass();
+  const double total = mass_form(M, w);
+  const double rigid_part = 0.5 * rigid.dot(rigid_rhs_);
+  if (rigid_part <= 0.5 * total) return total - rigid_part;  // at most one bit lost
+  subtract_rigid(w, rigid, elastic_scratch_);
+  return mass_form(M, elastic_scratch_);
 }
 
 double FieldSystem::highest_frequency() const {

@@ -49,6 +49,16 @@ class FieldSystem : public SecondOrderSystem {
   /// removed (w = R c + elastic; sized like R's columns): for the axial field c is the
   /// m-weighted mean displacement (1/M) int m w dx.
   void remove_rigid(const Eigen::VectorXd& w, Eigen::VectorXd& elastic, Eigen::VectorXd& rigid) const;
+  /// 1/2 w' K w of an elastic field w (remove_rigid's output) with K at the last update:
+  /// the strain energy in body axes (K_G(P) does not annihilate the rigid rotation, so w must
+  /// be the elastic part, not the field itself).
+  double strain_energy(const Eigen::VectorXd& elastic) const;
+  /// 1/2 w_e' M w_e of the elastic part w_e = w - R c of a velocity field w, without forming
+  /// w_e, and the rigid coordinates c (as remove_rigid writes them). With b = R' M w and
+  /// c = (R' M R)^{-1} b, the M-orthogonal split gives w_e' M w_e = w' M w - c' b; where the
+  /// rigid part is the larger share of w' M w that difference would lose digits, so w_e is
+  /// then formed and its own form taken (docs/benchmark.md, "The output row").
+  double elastic_kinetic_energy(const Eigen::VectorXd& w, Eigen::VectorXd& rigid) const;
 
  protected:
   /// Refills M(t) (and C = dM/dt with the mass-rate term) and the rigid-body projection.
@@ -76,6 +86,10 @@ class FieldSystem : public SecondOrderSystem {
   /// Computes M R and R^T M R for the current M, once per update and only when asked: a
   /// field with no external load (the lateral one without gimbal) never needs them in a step.
   void ensure_projection() const;
+  /// b = R' M w and c = (R' M R)^{-1} b, the projection current (outputs only).
+  void rigid_coordinates(const Eigen::VectorXd& w, Eigen::VectorXd& b, Eigen::VectorXd& c) const;
+  /// elastic = w - R c.
+  void subtract_rigid(const Eigen::VectorXd& w, const Eigen::VectorXd& c, Eigen::VectorXd& elastic) const;
 
   bool mass_rate_term_;
   double mass_scale_ = 1.0;            // a(t) of M = a(t) M_1 at the last update
@@ -91,6 +105,8 @@ class FieldSystem : public SecondOrderSystem {
   mutable Eigen::LDLT<Eigen::MatrixXd> G_ldlt_;
   Eigen::VectorXd rigid_coef_;  // scratch of the rigid size
   mutable Eigen::VectorXd rigid_scratch_;  // the same for remove_rigid (called at outputs)
+  mutable Eigen::VectorXd rigid_rhs_;      // R' M w of rigid_coordinates
+  mutable Eigen::VectorXd elastic_scratch_;  // w_e of elastic_kinetic_energy's fallback
   std::vector<fem::StructuralMatrices::ElementEigenBound> bounds0_;
   std::vector<double> m0_q_;    // m at the Gauss points at t0, for the bound's mass ratio
 };

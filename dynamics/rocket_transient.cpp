@@ -13,13 +13,8 @@ namespace vmbeam::dyn {
 
 namespace {
 
-// 1/2 w' A w, by columns over contiguous values (an output row asks for four of these).
+// 1/2 w' A w (the initial lateral shape's energy, for the divergence scale).
 double quadratic(const SparseMatrix& A, const Eigen::VectorXd& w) { return 0.5 * quadratic_form(A, w); }
-
-// The same for the mass, as the system holds it (a scaled constant matrix is not formed).
-double quadratic(const SecondOrderSystem::ScaledMatrix& M, const Eigen::VectorXd& w) {
-  return 0.5 * M.scale * quadratic_form(*M.matrix, w);
-}
 
 // The axial displacement of the bar elements at body coordinate x (linear in each element).
 double displacement_at(const fem::Mesh& mesh, const Eigen::VectorXd& u, double x) {
@@ -76,7 +71,7 @@ TransientStats run_transient(AxialSystem& axial, LateralSystem& lateral, const E
   }
 
   // Work vectors sized once: nothing below allocates inside a step.
-  Eigen::VectorXd u_el(axial.size()), v_el(axial.size()), y_el(lateral.size()), w_el(lateral.size());
+  Eigen::VectorXd u_el(axial.size()), y_el(lateral.size());
   std::vector<double> P;
   P.reserve(axial.matrices().body().mesh().element_count());
   OutputClock clock(opt.t_end, opt.output_every, opt.shape_times);
@@ -96,11 +91,14 @@ TransientStats run_transient(AxialSystem& axial, LateralSystem& lateral, const E
   // from the mean axes' by c(t) = (1/M) int m u dx (docs/moving_mass.md Sec. 3).
   Eigen::VectorXd c_u(axial.rigid().vectors.cols()), c_v(axial.rigid().vectors.cols());
   RigidState reported;
+  Eigen::VectorXd c_w(lateral.rigid().vectors.cols());
   auto observe = [&](double t, long step, bool shape) {
+    // The view hands out the elastic displacements; the elastic velocities enter only the
+    // energy, whose kinetic part comes from the velocities and their rigid coordinates
+    // without forming them (FieldSystem::elastic_kinetic_energy).
     axial.remove_rigid(ia->u(), u_el, c_u);
-    axial.remove_rigid(ia->v(), v_el, c_v);
     lateral.remove_rigid(il->u(), y_el);
-    lateral.remove_rigid(il->v(), w_el);
+    const double kinetic = axial.elastic_kinetic_energy(ia->v(), c_v) + lateral.elastic_kinetic_energy(il->v(), c_w);
     axial.element_forces(ia->u(), P);
     TransientView view;
     view.t = t;
@@ -123,8 +121,7 @@ TransientStats run_transient(AxialSystem& axial, LateralSystem& lateral, const E
     view.rigid_case = &rigid;
     view.planar = planar_flight ? &planar : nullptr;
     view.theta0 = planar_flight ? flight->theta0() : opt.theta0;
-    view.energy = quadratic(axial.stiffness(), u_el) + quadratic(axial.scaled_mass(), v_el) +
-                  quadratic(lateral.stiffness(), y_el) + quadratic(lateral.scaled_mass(), w_el);
+    view.energy = axial.strain_energy(ia->u(), P) + lateral.strain_energy(y_el) + kinetic;
     if (!std::isfinite(view.energy) || view.energy > opt.divergence_factor * energy_scale) {
       throw DivergenceError("the solution diverged at t = " + numerics::number_text(t) + " (energy " +
                             numerics::number_text(view.energy) + "); reduce solver.dt");

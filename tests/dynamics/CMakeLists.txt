@@ -64,3 +64,8 @@ vmbeam_add_test(dynamics_shared_line_mass_tests LABEL unit
 vmbeam_add_test(dynamics_scaled_mass_tests LABEL unit
   SOURCES test_scaled_mass.cpp
   LIBS vmbeam_dynamics)
+
+# The output row's energies and rigid coordinates against dense elastic parts.
+vmbeam_add_test(dynamics_output_row_tests LABEL unit
+  SOURCES test_output_row.cpp
+  LIBS vmbeam_dynamics)

@@ -9,3 +9,8 @@ add_test(NAME output_vtk_files
          COMMAND ${_vmbeam_output_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtk_output.py --vmbeam $<TARGET_FILE:vmbeam>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(output_vtk_files PROPERTIES LABELS cli TIMEOUT 300)
+
+# history.csv's number text against printf "%.12g".
+vmbeam_add_test(output_history_text_tests LABEL unit
+  SOURCES test_history_text.cpp
+  LIBS vmbeam_app)
