@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "apps/field_sampling.h"
 #include "apps/model_builder.h"
@@ -22,12 +23,22 @@ constexpr long double kPow10[28] = {1e0L,  1e1L,  1e2L,  1e3L,  1e4L,  1e5L,  1e
 // |x| 10^k with one rounding of the 64-bit significand (relative error below 2^-64).
 long double scaled(double a, int k) { return k >= 0 ? a * kPow10[k] : a / kPow10[-k]; }
 
-// The twelve decimal digits of n (10^11 <= n < 10^12) into d[0..11].
-void twelve_digits(char* d, std::uint64_t n) {
-  for (int i = 11; i >= 0; --i) {
-    d[i] = static_cast<char>('0' + n % 10);
-    n /= 10;
+// "00" .. "99".
+constexpr std::array<char, 200> kPairs = [] {
+  std::array<char, 200> p{};
+  for (int i = 0; i < 100; ++i) {
+    p[2 * i] = static_cast<char>('0' + i / 10);
+    p[2 * i + 1] = static_cast<char>('0' + i % 10);
   }
+  return p;
+}();
+
+// The six decimal digits of n < 10^6 into d[0..5].
+void six_digits(char* d, std::uint32_t n) {
+  const std::uint32_t a = n / 10000, b = n / 100 % 100, c = n % 100;
+  std::memcpy(d, &kPairs[2 * a], 2);
+  std::memcpy(d + 2, &kPairs[2 * b], 2);
+  std::memcpy(d + 4, &kPairs[2 * c], 2);
 }
 
 }  // namespace
@@ -36,10 +47,14 @@ char* history_number_text(char* first, double x) {
   constexpr int P = 12;
   const double a = std::abs(x);
   if (!(a >= 1e-15 && a < 1e38)) return numerics::general_text(first, x, P);  // zero, tiny, huge, nan
-  // X = floor(log10 a) is E or E + 1 for E = floor((e2 - 1) log10 2), a in [2^(e2-1), 2^e2).
-  int e2 = 0;
-  std::frexp(a, &e2);
-  int X = static_cast<int>(std::floor((e2 - 1) * 0.30102999566398120));
+  // X = floor(log10 a) is E or E + 1 for E = floor(b log10 2), a in [2^b, 2^(b+1)) with b the
+  // binary exponent (a is normal here); 78913 / 2^18 is log10 2 to 3e-7, and the shift
+  // floors (Ryu's log10Pow2, Adams 2018). Should it ever land on E + 1, y falls below 10^11
+  // and the text is left to general_text.
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &a, sizeof bits);
+  const int b = static_cast<int>(bits >> 52) - 1023;
+  int X = (b * 78913) >> 18;
   long double y = scaled(a, P - 1 - X);
   if (y >= 1e12L) y = scaled(a, P - 1 - ++X);
   // y is within 1e12 * 2^-63 < 2e-7 of the exact a 10^(11 - X): round half to even is only
@@ -54,7 +69,8 @@ char* history_number_text(char* first, double x) {
   }
   if (n < 100000000000ULL) return numerics::general_text(first, x, P);  // not reached
   char d[P];
-  twelve_digits(d, n);
+  six_digits(d, static_cast<std::uint32_t>(n / 1000000));
+  six_digits(d + 6, static_cast<std::uint32_t>(n % 1000000));
   int len = P;  // significant digits left once the trailing zeros are dropped (%g, no '#')
   while (len > 1 && d[len - 1] == '0') --len;
   char* out = first;

@@ -30,11 +30,46 @@ void sparse_times(const SparseMatrix& M, const Eigen::MatrixXd& R, Eigen::Matrix
   }
 }
 
-// 1/2 x' M x of the mass as the system holds it (a scaled constant matrix is not formed).
-// The full form by columns: on these chains' short columns it is faster than one over the
-// upper triangle, whose per-column set-up costs more than the products it saves.
-double mass_form(const SecondOrderSystem::ScaledMatrix& M, const Eigen::VectorXd& x) {
-  return 0.5 * M.scale * quadratic_form(*M.matrix, x);
+// True when A's pattern is exactly tridiagonal (n >= 2), column by column in row order: the
+// axial field's chain of linear bars.
+bool is_tridiagonal(const SparseMatrix& A) {
+  const int n = static_cast<int>(A.cols());
+  if (n < 2 || A.rows() != n || !A.isCompressed()) return false;
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  for (int j = 0; j < n; ++j) {
+    const int first = std::max(j - 1, 0), last = std::min(j + 1, n - 1);
+    if (outer[j + 1] - outer[j] != last - first + 1) return false;
+    for (int k = outer[j], r = first; k < outer[j + 1]; ++k, ++r)
+      if (inner[k] != r) return false;
+  }
+  return true;
+}
+
+// 1/2 x' A x of a symmetric tridiagonal A (is_tridiagonal): sum_j A_jj x_j^2 +
+// 2 A_{j+1,j} x_j x_{j+1}, column j's diagonal at outer[j] + (j > 0) and the value below it
+// next. No index loads and no per-column set-up, about a quarter of the general form's work.
+double tridiagonal_form(const SparseMatrix& A, const Eigen::VectorXd& x) {
+  const int n = static_cast<int>(A.cols());
+  const int* __restrict outer = A.outerIndexPtr();
+  const double* __restrict a = A.valuePtr();
+  const double* __restrict xs = x.data();
+  double diagonal = a[0] * xs[0] * xs[0];
+  double below = a[1] * xs[0] * xs[1];
+  for (int j = 1; j < n - 1; ++j) {
+    const double* c = a + outer[j] + 1;
+    diagonal += c[0] * xs[j] * xs[j];
+    below += c[1] * xs[j] * xs[j + 1];
+  }
+  diagonal += a[outer[n - 1] + 1] * xs[n - 1] * xs[n - 1];
+  return 0.5 * diagonal + below;
+}
+
+// 1/2 x' A x: the tridiagonal form where the pattern allows, else the full form by columns
+// (on these chains' short columns faster than one over the upper triangle, whose per-column
+// set-up costs more than the products it saves).
+double half_form(const SparseMatrix& A, bool tridiagonal, const Eigen::VectorXd& x) {
+  return tridiagonal ? tridiagonal_form(A, x) : 0.5 * quadratic_form(A, x);
 }
 
 }  // namespace
@@ -60,6 +95,7 @@ FieldSystem::FieldSystem(const fem::Body& body, fem::Field field, fem::MassSchem
   if (&line_mass_->body() != &body || line_mass_->quadrature_points() != quadrature_points)
     throw std::invalid_argument("field system: the line-mass sampler belongs to another body or Gauss rule");
   bounds0_ = sm_.element_eigen_bounds(0.0);
+  tridiagonal_ = is_tridiagonal(M_);
   const auto& xq = sm_.quadrature_x();
   const int nq = sm_.quadrature_points();
   m0_q_.resize(xq.size());
@@ -191,7 +227,7 @@ void FieldSystem::subtract_rigid(const Eigen::VectorXd& w, const Eigen::VectorXd
 
 double FieldSystem::strain_energy(const Eigen::VectorXd& elastic) const {
   if (all_zero(elastic)) return 0.0;
-  return 0.5 * quadratic_form(K_, elastic);
+  return half_form(K_, tridiagonal_ && symmetric(), elastic);
 }
 
 double FieldSystem::elastic_kinetic_energy(const Eigen::VectorXd& w, Eigen::VectorXd& rigid) const {
@@ -201,11 +237,11 @@ double FieldSystem::elastic_kinetic_energy(const Eigen::VectorXd& w, Eigen::Vect
   }
   rigid_coordinates(w, rigid_rhs_, rigid);
   const SecondOrderSystem::ScaledMatrix M = scaled_mass();
-  const double total = mass_form(M, w);
+  const double total = M.scale * half_form(*M.matrix, tridiagonal_, w);
   const double rigid_part = 0.5 * rigid.dot(rigid_rhs_);
   if (rigid_part <= 0.5 * total) return total - rigid_part;  // at most one bit lost
   subtract_rigid(w, rigid, elastic_scratch_);
-  return mass_form(M, elastic_scratch_);
+  return M.scale * half_form(*M.matrix, tridiagonal_, elastic_scratch_);
 }
 
 double FieldSystem::highest_frequency() const {

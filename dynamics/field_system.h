@@ -107,6 +107,7 @@ class FieldSystem : public SecondOrderSystem {
   mutable Eigen::VectorXd rigid_scratch_;  // the same for remove_rigid (called at outputs)
   mutable Eigen::VectorXd rigid_rhs_;      // R' M w of rigid_coordinates
   mutable Eigen::VectorXd elastic_scratch_;  // w_e of elastic_kinetic_energy's fallback
+  bool tridiagonal_ = false;  // the pattern M, C and K share is tridiagonal (the axial chain)
   std::vector<fem::StructuralMatrices::ElementEigenBound> bounds0_;
   std::vector<double> m0_q_;    // m at the Gauss points at t0, for the bound's mass ratio
 };
