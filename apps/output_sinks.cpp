@@ -46,7 +46,12 @@ void six_digits(char* d, std::uint32_t n) {
 char* history_number_text(char* first, double x) {
   constexpr int P = 12;
   const double a = std::abs(x);
-  if (!(a >= 1e-15 && a < 1e38)) return numerics::general_text(first, x, P);  // zero, tiny, huge, nan
+  if (a == 0.0) {  // "0" or "-0" (a field at rest writes many)
+    if (std::signbit(x)) *first++ = '-';
+    *first++ = '0';
+    return first;
+  }
+  if (!(a >= 1e-15 && a < 1e38)) return numerics::general_text(first, x, P);  // tiny, huge, nan
   // X = floor(log10 a) is E or E + 1 for E = floor(b log10 2), a in [2^b, 2^(b+1)) with b the
   // binary exponent (a is normal here); 78913 / 2^18 is log10 2 to 3e-7, and the shift
   // floors (Ryu's log10Pow2, Adams 2018). Should it ever land on E + 1, y falls below 10^11
