@@ -1,10 +1,10 @@
 #include "dynamics/field_system.h"
 
-#include "dynamics/integrators/pattern_ops.h"
-
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
+
+#include "dynamics/integrators/pattern_ops.h"
 
 namespace vmbeam::dyn {
 
