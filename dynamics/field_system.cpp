@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "dynamics/integrators/pattern_ops.h"
+
 namespace vmbeam::dyn {
 
 namespace {
@@ -28,6 +30,48 @@ void sparse_times(const SparseMatrix& M, const Eigen::MatrixXd& R, Eigen::Matrix
   }
 }
 
+// True when A's pattern is exactly tridiagonal (n >= 2), column by column in row order: the
+// axial field's chain of linear bars.
+bool is_tridiagonal(const SparseMatrix& A) {
+  const int n = static_cast<int>(A.cols());
+  if (n < 2 || A.rows() != n || !A.isCompressed()) return false;
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  for (int j = 0; j < n; ++j) {
+    const int first = std::max(j - 1, 0), last = std::min(j + 1, n - 1);
+    if (outer[j + 1] - outer[j] != last - first + 1) return false;
+    for (int k = outer[j], r = first; k < outer[j + 1]; ++k, ++r)
+      if (inner[k] != r) return false;
+  }
+  return true;
+}
+
+// 1/2 x' A x of a symmetric tridiagonal A (is_tridiagonal): sum_j A_jj x_j^2 +
+// 2 A_{j+1,j} x_j x_{j+1}, column j's diagonal at outer[j] + (j > 0) and the value below it
+// next. No index loads and no per-column set-up, about a quarter of the general form's work.
+double tridiagonal_form(const SparseMatrix& A, const Eigen::VectorXd& x) {
+  const int n = static_cast<int>(A.cols());
+  const int* __restrict outer = A.outerIndexPtr();
+  const double* __restrict a = A.valuePtr();
+  const double* __restrict xs = x.data();
+  double diagonal = a[0] * xs[0] * xs[0];
+  double below = a[1] * xs[0] * xs[1];
+  for (int j = 1; j < n - 1; ++j) {
+    const double* c = a + outer[j] + 1;
+    diagonal += c[0] * xs[j] * xs[j];
+    below += c[1] * xs[j] * xs[j + 1];
+  }
+  diagonal += a[outer[n - 1] + 1] * xs[n - 1] * xs[n - 1];
+  return 0.5 * diagonal + below;
+}
+
+// 1/2 x' A x: the tridiagonal form where the pattern allows, else the full form by columns
+// (on these chains' short columns faster than one over the upper triangle, whose per-column
+// set-up costs more than the products it saves).
+double half_form(const SparseMatrix& A, bool tridiagonal, const Eigen::VectorXd& x) {
+  return tridiagonal ? tridiagonal_form(A, x) : 0.5 * quadratic_form(A, x);
+}
+
 }  // namespace
 
 FieldSystem::FieldSystem(const fem::Body& body, fem::Field field, fem::MassScheme scheme,
@@ -45,10 +89,13 @@ FieldSystem::FieldSystem(const fem::Body& body, fem::Field field, fem::MassSchem
       G_(rigid_.vectors.cols(), rigid_.vectors.cols()),
       G_ldlt_(rigid_.vectors.cols()),
       rigid_coef_(rigid_.vectors.cols()),
-      rigid_scratch_(rigid_.vectors.cols()) {
+      rigid_scratch_(rigid_.vectors.cols()),
+      rigid_rhs_(rigid_.vectors.cols()),
+      elastic_scratch_(sm_.size()) {
   if (&line_mass_->body() != &body || line_mass_->quadrature_points() != quadrature_points)
     throw std::invalid_argument("field system: the line-mass sampler belongs to another body or Gauss rule");
   bounds0_ = sm_.element_eigen_bounds(0.0);
+  tridiagonal_ = is_tridiagonal(M_);
   const auto& xq = sm_.quadrature_x();
   const int nq = sm_.quadrature_points();
   m0_q_.resize(xq.size());
@@ -140,12 +187,61 @@ void FieldSystem::remove_rigid(const Eigen::VectorXd& w, Eigen::VectorXd& elasti
   remove_rigid(w, elastic, rigid_scratch_);
 }
 
+namespace {
+
+// A field at rest and undeformed (the lateral field of a deck with no side load, gimbal or
+// initial shape stays exactly zero): its rigid coordinates, elastic part and energies are
+// zero, the same doubles the products would give, at the cost of a look at its first value.
+bool all_zero(const Eigen::VectorXd& w) {
+  return std::all_of(w.data(), w.data() + w.size(), [](double v) { return v == 0.0; });
+}
+
+}  // namespace
+
 void FieldSystem::remove_rigid(const Eigen::VectorXd& w, Eigen::VectorXd& elastic, Eigen::VectorXd& rigid) const {
+  if (all_zero(w)) {
+    rigid.setZero();
+    elastic.setZero();
+    return;
+  }
+  rigid_coordinates(w, rigid_rhs_, rigid);
+  subtract_rigid(w, rigid, elastic);
+}
+
+void FieldSystem::rigid_coordinates(const Eigen::VectorXd& w, Eigen::VectorXd& b, Eigen::VectorXd& c) const {
   ensure_projection();
-  rigid.noalias() = MR_.transpose() * w;
-  G_ldlt_.solveInPlace(rigid);
+  // One or two columns: dot products, not the general matrix-vector product's set-up.
+  for (Eigen::Index k = 0; k < MR_.cols(); ++k) b[k] = MR_.col(k).dot(w);
+  if (b.size() == 1) {
+    c[0] = b[0] / G_(0, 0);  // what the 1 x 1 LDL^T solve divides by
+  } else {
+    c = b;
+    G_ldlt_.solveInPlace(c);
+  }
+}
+
+void FieldSystem::subtract_rigid(const Eigen::VectorXd& w, const Eigen::VectorXd& c, Eigen::VectorXd& elastic) const {
   elastic = w;
-  elastic.noalias() -= rigid_.vectors * rigid;
+  for (Eigen::Index k = 0; k < c.size(); ++k) elastic.noalias() -= c[k] * rigid_.vectors.col(k);
+}
+
+double FieldSystem::strain_energy(const Eigen::VectorXd& elastic) const {
+  if (all_zero(elastic)) return 0.0;
+  return half_form(K_, tridiagonal_ && symmetric(), elastic);
+}
+
+double FieldSystem::elastic_kinetic_energy(const Eigen::VectorXd& w, Eigen::VectorXd& rigid) const {
+  if (all_zero(w)) {
+    rigid.setZero();
+    return 0.0;
+  }
+  rigid_coordinates(w, rigid_rhs_, rigid);
+  const SecondOrderSystem::ScaledMatrix M = scaled_mass();
+  const double total = M.scale * half_form(*M.matrix, tridiagonal_, w);
+  const double rigid_part = 0.5 * rigid.dot(rigid_rhs_);
+  if (rigid_part <= 0.5 * total) return total - rigid_part;  // at most one bit lost
+  subtract_rigid(w, rigid, elastic_scratch_);
+  return M.scale * half_form(*M.matrix, tridiagonal_, elastic_scratch_);
 }
 
 double FieldSystem::highest_frequency() const {
