@@ -21,6 +21,7 @@
 #include "fem/body.h"
 #include "fem/end_burner_grain.h"
 #include "fem/port_grain.h"
+#include "fem/structural_matrices.h"
 #include "fem/table_grain.h"
 #include "fem/tapered_grain.h"
 #include "fluid/flow_model.h"
@@ -186,6 +187,41 @@ Result time_steps(Model& m, double t0, double seconds) {
   return r;
 }
 
+// The mass refill alone, as a step does it: the line mass sampled once (the shared
+// sampler), then M(t) of both fields from it; the least CPU time per refill over kBatches.
+double time_refill(const fem::Body& body, double t0, double seconds) {
+  fem::LineMassSampler sampler(body, kQuadraturePoints);
+  fem::StructuralMatrices axial(body, fem::Field::axial, fem::MassScheme::consistent, kQuadraturePoints);
+  fem::StructuralMatrices lateral(body, fem::Field::lateral, fem::MassScheme::consistent, kQuadraturePoints);
+  fem::SparseMatrix Ma = axial.assembler().zero_matrix(), Ml = lateral.assembler().zero_matrix();
+  double t = t0;
+  auto refill = [&] {
+    t += kDt;
+    const std::span<const double> m = sampler.at(t);
+    if (axial.mass_is_separable()) {
+      axial.fill_mass(t, Ma);
+      lateral.fill_mass(t, Ml);
+    } else {
+      axial.fill_mass(t, m, Ma);
+      lateral.fill_mass(t, m, Ml);
+    }
+  };
+  const double c0 = cpu_seconds();
+  long calibration = 0;
+  while (calibration < 5 || cpu_seconds() - c0 < 0.05) {
+    refill();
+    ++calibration;
+  }
+  const long batch = std::max(20L, std::lround(seconds / kBatches / ((cpu_seconds() - c0) / calibration)));
+  double best = std::numeric_limits<double>::infinity();
+  for (long b = 0; b < kBatches; ++b) {
+    const double c = cpu_seconds();
+    for (long k = 0; k < batch; ++k) refill();
+    best = std::min(best, 1e6 * (cpu_seconds() - c) / batch);
+  }
+  return best;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -206,8 +242,39 @@ int main(int argc, char** argv) {
       if (std::find(known.begin(), known.end(), g) == known.end())
         throw CLI::ValidationError("--grains", "unknown case '" + g + "'");
   });
+  bool refill_only = false;
+  app.add_flag("--refill", refill_only, "time only the mass refill of a step (sampler and both fields' M(t))");
   auto selected = [&](const char* key) { return only.empty() || std::find(only.begin(), only.end(), key) != only.end(); };
   CLI11_PARSE(app, argc, argv);
+  if (refill_only) {
+    std::printf("%9s  %-22s %10s\n", "elements", "grain", "refill us");
+    for (int n : sizes) {
+      const std::shared_ptr<const fem::Grain> kinds[] = {
+          std::make_shared<fem::UniformGrain>(0.011, 0.004),
+          std::make_shared<fem::TaperedGrain>(-50.0, 50.0, 0.014, 0.006, 2.5, 3.0),
+          std::make_shared<fem::TaperedGrain>(-50.0, 50.0, 0.014, 0.006, 2.75, 2.75),
+          std::make_shared<fem::TableGrain>(std::vector<double>{-50.0, -12.5, 20.0, 50.0}, std::vector<double>{0.0, 1.0, 3.0},
+                                            std::vector<std::vector<double>>{{0.014, 0.012, 0.008, 0.006},
+                                                                             {0.008, 0.007, 0.005, 0.004},
+                                                                             {0.0, 0.0, 0.0, 0.0}},
+                                            -50.0, 50.0),
+          std::make_shared<fem::EndBurnerGrain>(-50.0, 50.0, 0.011, fem::BurnFace::aft, 50.0)};
+      const char* names[] = {"uniform (paper)", "tapered (reference)", "tapered, one burnout", "table", "end-burner"};
+      const char* keys[] = {"uniform", "tapered", "tapered-one", "table", "end-burner"};
+      for (std::size_t i = 0; i < std::size(kinds); ++i) {
+        if (i > 0 && !selected(keys[i])) continue;
+        const fem::Body b(fem::make_mesh({{kLength, n, 1.0}}), {{kE, kArea, kI, 0.001}}, {kinds[i]}, {});
+        std::printf("%9d  %-22s %10.3f\n", n, names[i], time_refill(b, 0.0, seconds));
+      }
+      if (!selected("port")) continue;
+      const Port port(n);
+      for (double t0 : {0.0, 0.5 * port.grain->web_burnout_time()}) {
+        const fem::Body b = port.body(n);
+        std::printf("%9d  %-22s %10.3f\n", n, t0 == 0.0 ? "port, t = 0" : "port, mid-burn", time_refill(b, t0, seconds));
+      }
+    }
+    return 0;
+  }
   std::printf("%9s  %-22s %10s %10s %10s %8s %10s %9s %7s\n", "elements", "grain", "us/step", "axial us",
               "lateral us", "ratio", "cpu us", "cpu ratio", "allocs");
   for (int n : sizes) {

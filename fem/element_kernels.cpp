@@ -79,9 +79,13 @@ namespace {
 template <int K, int Q>
 void packed_sums(const double* m_q, const double* table, int n, double* s) {
   const int points = Q > 0 ? Q : n;
-  for (int k = 0; k < K; ++k) s[k] = 0.0;
+  // Local sums: s may alias m_q or the table as far as the compiler knows, which would
+  // store every partial sum; the sums in registers are vector adds over k.
+  double acc[K];
+  for (int k = 0; k < K; ++k) acc[k] = 0.0;
   for (int q = 0; q < points; ++q)
-    for (int k = 0; k < K; ++k) s[k] += m_q[q] * table[q * K + k];
+    for (int k = 0; k < K; ++k) acc[k] += m_q[q] * table[q * K + k];
+  for (int k = 0; k < K; ++k) s[k] = acc[k];
 }
 
 template <int K>
@@ -96,7 +100,34 @@ void packed_sums(const double* m_q, const double* table, int n, double* s) {
   }
 }
 
+// packed_sums for `count` elements of n points each, one after the other.
+template <int K, int Q>
+void packed_sums_run(const double* m_q, const double* table, int n, std::size_t count, double* s) {
+  const std::size_t points = static_cast<std::size_t>(Q > 0 ? Q : n);
+  for (std::size_t e = 0; e < count; ++e) packed_sums<K, Q>(m_q + e * points, table, n, s + e * K);
+}
+
+template <int K>
+void packed_sums_run(const double* m_q, const double* table, int n, std::size_t count, double* s) {
+  switch (n) {
+    case 2: return packed_sums_run<K, 2>(m_q, table, n, count, s);
+    case 3: return packed_sums_run<K, 3>(m_q, table, n, count, s);
+    case 4: return packed_sums_run<K, 4>(m_q, table, n, count, s);
+    case 5: return packed_sums_run<K, 5>(m_q, table, n, count, s);
+    case 6: return packed_sums_run<K, 6>(m_q, table, n, count, s);
+    default: return packed_sums_run<K, 0>(m_q, table, n, count, s);
+  }
+}
+
 }  // namespace
+
+void KernelTables::bar_mass_sums(const double* m_q, std::size_t count, double* s) const {
+  packed_sums_run<3>(m_q, bar_packed_.data(), points(), count, s);
+}
+
+void KernelTables::beam_mass_sums(const double* m_q, std::size_t count, double* s) const {
+  packed_sums_run<10>(m_q, beam_packed_.data(), points(), count, s);
+}
 
 void KernelTables::bar_mass_values(const double* m_q, double h, double* out) const {
   double s[3];

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <cstddef>
+#include <vector>
 
 #include "numerics/gauss_legendre.h"
 
@@ -53,6 +55,16 @@ class KernelTables {
   /// the symmetric matrix (equal to beam_mass to round-off: the rotation scaling is applied
   /// as one factor per entry).
   void beam_mass_values(const double* m_q, double h, double* out) const;
+  /// The packed sums of bar_mass_values for `count` consecutive elements: m_q holds
+  /// count * points() values element by element, s receives count * 3 sums (entries (0,0),
+  /// (0,1), (1,1) on the reference element, before the h/2 factor); the same doubles as
+  /// bar_mass_values before its scaling. One call per run of elements, so the rule's loop
+  /// is unrolled once for all of them.
+  void bar_mass_sums(const double* m_q, std::size_t count, double* s) const;
+  /// The same for beam_mass_values: count * 10 sums, the upper triangle column by column
+  /// ((0,0), (0,1), (1,1), (0,2), (1,2), (2,2), (0,3), (1,3), (2,3), (3,3)), before the
+  /// factors (h/2) d_r d_c with d = (1, h/2, 1, h/2).
+  void beam_mass_sums(const double* m_q, std::size_t count, double* s) const;
 
  private:
   GaussRule rule_;

@@ -120,24 +120,41 @@ void StructuralMatrices::precompute_fast_paths() {
         for (int a = 0; a < nd; ++a) unit_geometric_[(static_cast<std::size_t>(e) * nd + b) * nd + a] = g(a, b);
     }
   }
-  if (field() == Field::lateral && assembler_.contiguous_columns()) {
-    // Walk the elements in order, marking the values written: the one-pass refill needs the
+  if (field() != Field::frame && assembler_.contiguous_columns()) {
+    // Walk the elements in order, marking the values written: the one-pass refills need the
     // written values of each run to be its leading ones, and every value to be written.
     std::vector<unsigned char> written(static_cast<std::size_t>(K_.nonZeros()), 0);
-    touched_prefix_.assign(static_cast<std::size_t>(mesh.element_count()) * 4, 0);
+    written_prefix_.assign(static_cast<std::size_t>(mesh.element_count()) * nd, 0);
     bool ok = true;
     for (int e = 0; e < mesh.element_count() && ok; ++e) {
       const int* start = assembler_.column_starts(e);
-      for (int b = 0; b < 4; ++b) {
+      for (int b = 0; b < nd; ++b) {
         int prefix = 0;
-        while (prefix < 4 && written[start[b] + prefix]) ++prefix;
-        for (int a = prefix; a < 4; ++a) ok = ok && !written[start[b] + a];
-        for (int a = 0; a < 4; ++a) written[start[b] + a] = 1;
-        touched_prefix_[static_cast<std::size_t>(e) * 4 + b] = static_cast<unsigned char>(prefix);
+        while (prefix < nd && written[start[b] + prefix]) ++prefix;
+        for (int a = prefix; a < nd; ++a) ok = ok && !written[start[b] + a];
+        for (int a = 0; a < nd; ++a) written[start[b] + a] = 1;
+        written_prefix_[static_cast<std::size_t>(e) * nd + b] = static_cast<unsigned char>(prefix);
       }
     }
     ok = ok && std::all_of(written.begin(), written.end(), [](unsigned char w) { return w != 0; });
-    if (!ok) touched_prefix_.clear();
+    if (!ok) written_prefix_.clear();
+  }
+  // The chained consistent refill: runs of one grain along a chain of elements.
+  chained_mass_ = scheme_ == MassScheme::consistent && !written_prefix_.empty();
+  if (chained_mass_) {
+    const int ne = mesh.element_count();
+    x0_.resize(ne);
+    x1_.resize(ne);
+    h_.resize(ne);
+    for (int e = 0; e < ne; ++e) {
+      x0_[e] = mesh.x[mesh.elements[e].n0];
+      x1_[e] = mesh.x[mesh.elements[e].n1];
+      h_[e] = x1_[e] - x0_[e];
+      const Grain* g = &body_.element_grain(e);
+      if (mass_runs_.empty() || mass_runs_.back().grain != g || x0_[e] != x1_[e - 1]) mass_runs_.push_back({g, e, e});
+      mass_runs_.back().end = e + 1;
+    }
+    sums_.resize(static_cast<std::size_t>(ne) * (field() == Field::lateral ? 10 : 3));
   }
   // The separable refill (class comment): the scheme's element mass of m_case + s(t) p(x)
   // is M(m_case) + s(t) M(p) when the scheme is linear in m (consistent, blended), and for
@@ -254,7 +271,7 @@ void StructuralMatrices::add_geometric_per_element(std::span<const double> P_e, 
 void StructuralMatrices::stiffness_plus_geometric_per_element(std::span<const double> P_e, SparseMatrix& K) const {
   if (P_e.size() != static_cast<std::size_t>(body_.mesh().element_count()))
     throw std::invalid_argument("geometric stiffness: wrong P size");
-  if (touched_prefix_.empty()) {
+  if (field() != Field::lateral || written_prefix_.empty()) {
     std::copy(K_.valuePtr(), K_.valuePtr() + K_.nonZeros(), K.valuePtr());
     add_geometric_per_element(P_e, K);
     return;
@@ -264,7 +281,7 @@ void StructuralMatrices::stiffness_plus_geometric_per_element(std::span<const do
   const double* k0 = K_.valuePtr();
   double* v = K.valuePtr();
   const double* g = unit_geometric_.data();
-  const unsigned char* prefix = touched_prefix_.data();
+  const unsigned char* prefix = written_prefix_.data();
   for (std::size_t e = 0; e < P_e.size(); ++e, g += 16, prefix += 4) {
     const int* start = assembler_.column_starts(static_cast<int>(e));
     const double s = P_e[e];
@@ -398,6 +415,13 @@ void StructuralMatrices::fill_mass(double t, std::span<const double> m_q, Sparse
     return;
   }
   if (m_q.size() != xq_.size()) throw std::invalid_argument("fill_mass: wrong size of the Gauss-point mass");
+  if (chained_mass_) {
+    if (field() == Field::lateral)
+      fill_mass_chained<4>(t, m_q, M);
+    else
+      fill_mass_chained<2>(t, m_q, M);
+    return;
+  }
   const Mesh& mesh = body_.mesh();
   const int nq = tables_.points();
   // (G0.1) by the rule (G0.3) of docs/grains.md on each element.
@@ -439,6 +463,102 @@ void StructuralMatrices::fill_mass(double t, std::span<const double> m_q, Sparse
     }
     element_mass_at_points(e, m_e, em);
     add_element(e, em.bar, em.beam, M);
+  }
+  add_point_masses(M);
+}
+
+template <int N>
+inline void StructuralMatrices::write_block(int e, const double* ke, double* v) const {
+  const int* start = assembler_.column_starts(e);
+  const unsigned char* prefix = &written_prefix_[static_cast<std::size_t>(e) * N];
+  using Half = Eigen::Matrix<double, N / 2, 1>;
+  using Column = Eigen::Matrix<double, N, 1>;
+  for (int b = 0; b < N; ++b) {
+    double* run = v + start[b];
+    const double* kb = ke + b * N;
+    const int p = prefix[b];
+    if (p == 0) {  // a column no element before has touched
+      Eigen::Map<Column> fresh(run);
+      fresh = Eigen::Map<const Column>(kb);
+    } else if (p == N / 2) {  // a chain: the rows of the node shared with the element before
+      Eigen::Map<Half> shared(run), fresh(run + N / 2);
+      shared += Eigen::Map<const Half>(kb);
+      fresh = Eigen::Map<const Half>(kb + N / 2);
+    } else {
+      for (int a = 0; a < p; ++a) run[a] += kb[a];
+      for (int a = p; a < N; ++a) run[a] = kb[a];
+    }
+  }
+}
+
+template <int N>
+void StructuralMatrices::fill_mass_chained(double t, std::span<const double> m_q, SparseMatrix& M) {
+  // (G0.1) by the rule (G0.3) of docs/grains.md on each element, the values in element order
+  // as Assembler::clear followed by the element adds would leave them (a set value is the
+  // add to zero), so the same doubles.
+  constexpr int K = N == 4 ? 10 : 3;  // distinct entries of the symmetric element matrix
+  const std::size_t nq = static_cast<std::size_t>(tables_.points());
+  double* v = M.valuePtr();
+  double block[N * N];
+  ElementMass em;
+  for (const MassRun& run : mass_runs_) {
+    const Grain& grain = *run.grain;
+    int e = run.first;
+    while (e < run.end) {
+      // The first breakpoint after the element's start; the elements that end at or before
+      // it are smooth (uncut), as are those of a run without breakpoints.
+      const double next = grain.next_breakpoint(x0_[e], t);
+      const int last = static_cast<int>(std::upper_bound(x1_.begin() + e, x1_.begin() + run.end, next) - x1_.begin());
+      if (last > e) {
+        const std::size_t count = static_cast<std::size_t>(last - e);
+        double* s = sums_.data();
+        const double* m = m_q.data() + static_cast<std::size_t>(e) * nq;
+        if constexpr (N == 4) {
+          tables_.beam_mass_sums(m, count, s);
+        } else {
+          tables_.bar_mass_sums(m, count, s);
+        }
+        for (int k = e; k < last; ++k, s += K) {
+          // KernelTables::beam_mass_values' and bar_mass_values' scaling (dx = (h/2) dxi, the
+          // rotation dofs by h/2).
+          const double c1 = 0.5 * h_[k];
+          if constexpr (N == 4) {
+            const double c2 = c1 * c1, c3 = c2 * c1;
+            block[0] = c1 * s[0];
+            block[1] = block[4] = c2 * s[1];
+            block[5] = c3 * s[2];
+            block[2] = block[8] = c1 * s[3];
+            block[6] = block[9] = c2 * s[4];
+            block[10] = c1 * s[5];
+            block[3] = block[12] = c2 * s[6];
+            block[7] = block[13] = c3 * s[7];
+            block[11] = block[14] = c2 * s[8];
+            block[15] = c3 * s[9];
+          } else {
+            block[0] = c1 * s[0];
+            block[1] = block[2] = c1 * s[1];
+            block[3] = c1 * s[2];
+          }
+          write_block<N>(k, block, v);
+        }
+        e = last;
+        if (e == run.end) break;
+      }
+      // Element e ends after the breakpoint: cut when the breakpoint is inside it (else it
+      // is at e's start, and the next pass asks the grain from there).
+      if (x0_[e] < next) {
+        element_mass(e, t, [&](int el, double x) { return body_.line_mass(el, x, t); }, true, mq_.data(), em);
+        if constexpr (N == 4) {
+          Eigen::Map<Mat4> out(block);
+          out = em.beam;
+        } else {
+          Eigen::Map<Mat2> out(block);
+          out = em.bar;
+        }
+        write_block<N>(e, block, v);
+        ++e;
+      }
+    }
   }
   add_point_masses(M);
 }

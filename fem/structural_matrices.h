@@ -165,6 +165,15 @@ class StructuralMatrices {
   void update_mass_coefficients(double t);
   // Adds the field's element matrix from its bar and beam parts into A's values.
   void add_element(int e, const Mat2& bar, const Mat4& beam, SparseMatrix& A) const;
+  // The consistent mass of one field from sampled values with no clear: the uncut elements
+  // of each run in batches between breakpoints, the cut ones piece by piece, every value
+  // written (the first element to touch it) or added to (the others) in element order.
+  template <int N>
+  void fill_mass_chained(double t, std::span<const double> m_q, SparseMatrix& M);
+  // Writes the N x N element block ke (column by column) of element e into v: the values an
+  // earlier element has written are added to, the rest are set (written_prefix_).
+  template <int N>
+  void write_block(int e, const double* ke, double* v) const;
 
   const Body& body_;
   Assembler assembler_;
@@ -194,10 +203,22 @@ class StructuralMatrices {
   std::vector<MassTerm> mass_terms_;
   std::vector<double> mass_coef_, rate_coef_;
   std::vector<double> unit_geometric_;  // element_count * element_dofs^2, pattern order
-  // The one-pass K = K_EI + K_G (lateral field, column runs): per element and column, how
-  // many leading values of its run an earlier element has written (the rest are first
-  // touched here); empty when the runs do not cover the pattern that way.
-  std::vector<unsigned char> touched_prefix_;
+  // Per element and column of a single field's column runs, how many leading values of the
+  // run an earlier element has written (the rest are first touched here); empty when the
+  // runs do not cover the pattern that way. Used by the one-pass K = K_EI + K_G (lateral)
+  // and the consistent mass written without a clear (fill_mass_chained).
+  std::vector<unsigned char> written_prefix_;
+  // fill_mass_chained: runs of consecutive elements of one grain, each starting where the
+  // one before ends (a chain), so that a breakpoint found once holds for the elements up to
+  // it; the element ends and lengths; scratch for the packed sums of a batch.
+  struct MassRun {
+    const Grain* grain = nullptr;
+    int first = 0, end = 0;  // elements [first, end)
+  };
+  bool chained_mass_ = false;
+  std::vector<MassRun> mass_runs_;
+  std::vector<double> x0_, x1_, h_;
+  std::vector<double> sums_;
   LineMassSampler sampler_;  // for fill_mass(t, M): evaluated afresh at every call
 };
 
