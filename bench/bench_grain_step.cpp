@@ -197,11 +197,11 @@ double time_refill(const fem::Body& body, double t0, double seconds) {
   double t = t0;
   auto refill = [&] {
     t += kDt;
-    const std::span<const double> m = sampler.at(t);
-    if (axial.mass_is_separable()) {
+    if (axial.mass_is_separable()) {  // no Gauss-point values (dyn::FieldSystem::update_mass)
       axial.fill_mass(t, Ma);
       lateral.fill_mass(t, Ml);
     } else {
+      const std::span<const double> m = sampler.at(t);
       axial.fill_mass(t, m, Ma);
       lateral.fill_mass(t, m, Ml);
     }

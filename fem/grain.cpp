@@ -20,7 +20,23 @@ double weighted_mass(const Grain& grain, double a, double b, double t, int point
   return sum;
 }
 
+// The default sampler: the points kept, Grain::mass_at at each time.
+class BatchSampler final : public GrainPointSampler {
+ public:
+  BatchSampler(const Grain& grain, std::vector<double> x) : grain_(grain), x_(std::move(x)) {}
+  std::size_t size() const override { return x_.size(); }
+  void mass_at(double t, std::span<double> m) override { grain_.mass_at(x_, t, m); }
+
+ private:
+  const Grain& grain_;
+  std::vector<double> x_;
+};
+
 }  // namespace
+
+std::unique_ptr<GrainPointSampler> Grain::point_sampler(std::vector<double> x) const {
+  return std::make_unique<BatchSampler>(*this, std::move(x));
+}
 
 void Grain::mass_at(std::span<const double> x, double t, std::span<double> m) const {
   for (std::size_t i = 0; i < x.size(); ++i) m[i] = mass(x[i], t);

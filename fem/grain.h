@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <span>
+#include <vector>
 
 namespace vmbeam::fem {
 
@@ -14,6 +15,23 @@ namespace vmbeam::fem {
 struct PointRate {
   double x = 0.0;     ///< body coordinate of the front
   double rate = 0.0;  ///< mass per unit time (<= 0 while burning, 0 otherwise)
+};
+
+class Grain;
+
+/// m_prop at a fixed set of points at many times (the Gauss points of a mesh, refilled every
+/// step), made for its points by Grain::point_sampler. It may keep what depends on the points
+/// alone (a table's x interval of each point) and what changes seldom in time (a table's two
+/// rows at the points within one time interval), so it holds state and is used from one
+/// thread; the grain it samples stays immutable and may be shared.
+class GrainPointSampler {
+ public:
+  virtual ~GrainPointSampler() = default;
+  /// The number of points.
+  virtual std::size_t size() const = 0;
+  /// m_prop(x_i, t) at the points into m (size() values), each the same double as
+  /// Grain::mass(x_i, t). No allocation.
+  virtual void mass_at(double t, std::span<double> m) = 0;
 };
 
 /// The one door through which time enters the material data (the case's EA, EI and mass
@@ -29,6 +47,10 @@ class Grain {
   /// once per point; points in increasing order are the fast case (a table walks its x
   /// entries forward), any order is correct. The default calls mass() point by point.
   virtual void mass_at(std::span<const double> x, double t, std::span<double> m) const;
+  /// A sampler of m_prop at the points x, for a caller that asks at the same points at many
+  /// times (fem::LineMassSampler); the grain must outlive it. The default keeps the points
+  /// and calls mass_at.
+  virtual std::unique_ptr<GrainPointSampler> point_sampler(std::vector<double> x) const;
   /// Time rate d m_prop / dt at (x, t) (<= 0 while burning, 0 after burnout), without the
   /// concentrated rates of point_rate().
   virtual double rate(double x, double t) const = 0;

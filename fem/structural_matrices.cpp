@@ -55,17 +55,21 @@ LineMassSampler::LineMassSampler(const Body& body, int quadrature_points)
   for (int e = 0; e < mesh.element_count(); ++e) {
     const int k = mesh.elements[e].segment;
     if (runs_.empty() || runs_.back().segment != k)
-      runs_.push_back({k, static_cast<std::size_t>(e) * nq, 0});
+      runs_.push_back({k, static_cast<std::size_t>(e) * nq, 0, nullptr});
     runs_.back().count += nq;
+  }
+  for (Run& run : runs_) {
+    const auto first = x_.begin() + static_cast<std::ptrdiff_t>(run.first);
+    run.grain = body.segment_grain(run.segment).point_sampler(
+        std::vector<double>(first, first + static_cast<std::ptrdiff_t>(run.count)));
   }
 }
 
-void LineMassSampler::evaluate(double t, std::span<double> m) const {
+void LineMassSampler::evaluate(double t, std::span<double> m) {
   if (m.size() != x_.size()) throw std::invalid_argument("line mass sampler: wrong output size");
-  const std::span<const double> x(x_);
-  for (const Run& run : runs_) {
+  for (Run& run : runs_) {
     const std::span<double> out = m.subspan(run.first, run.count);
-    body_.segment_grain(run.segment).mass_at(x.subspan(run.first, run.count), t, out);
+    run.grain->mass_at(t, out);
     const double m_case = body_.section(run.segment).case_mass;
     for (double& v : out) v = m_case + v;  // Body::line_mass's sum
   }

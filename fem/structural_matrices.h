@@ -1,6 +1,7 @@
 // K, M(t) and K_G(P) of a body for one field, and the line mass sampled at their Gauss points.
 #pragma once
 
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -19,8 +20,10 @@ std::vector<double> element_gauss_points(const Mesh& mesh, const GaussRule& rule
 /// order of StructuralMatrices::quadrature_x()), each grain asked once per run of its
 /// elements (Grain::mass_at). The axial and lateral fields refill M(t) from the same values
 /// at the same times, so one sampler made by the transient's set-up and handed to both
-/// evaluates the grains once per step instead of once per field (dyn::FieldSystem). Used
-/// from one thread (the transient's), as the grains are.
+/// evaluates the grains once per step instead of once per field (dyn::FieldSystem). Each run
+/// has its grain's point sampler (Grain::point_sampler), which may cache what depends on the
+/// points, so a sampler is used from one thread (the transient's); the grains are not
+/// changed by it.
 class LineMassSampler {
  public:
   /// The Gauss points of `quadrature_points` per element on the body's mesh.
@@ -33,15 +36,16 @@ class LineMassSampler {
   const std::vector<double>& x() const { return x_; }
   /// m at the Gauss points at time t into m (x().size() values), each the same double as
   /// Body::line_mass at that point.
-  void evaluate(double t, std::span<double> m) const;
+  void evaluate(double t, std::span<double> m);
   /// m at the Gauss points at time t: evaluated when t is not the time of the last call,
   /// else that call's values (they depend on t alone). Valid until the next call.
   std::span<const double> at(double t);
 
  private:
-  struct Run {  // consecutive elements of one segment: one mass_at call
+  struct Run {  // consecutive elements of one segment: one point sampler
     int segment = 0;
     std::size_t first = 0, count = 0;  // Gauss points
+    std::unique_ptr<GrainPointSampler> grain;
   };
   const Body& body_;
   int nq_;

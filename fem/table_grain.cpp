@@ -104,10 +104,14 @@ double TableGrain::row(std::size_t i, double x) const {
   return (1.0 - a) * r[j] + a * r[j + 1];
 }
 
+std::size_t TableGrain::time_interval(double t) const {
+  return static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
+}
+
 double TableGrain::mass(double x, double t) const {
   if (t <= 0.0) return row(0, x);
   if (t >= t_.back()) return 0.0;
-  const std::size_t i = static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
+  const std::size_t i = time_interval(t);
   const double b = (t - t_[i]) / (t_[i + 1] - t_[i]);
   return (1.0 - b) * row(i, x) + b * row(i + 1, x);
 }
@@ -147,6 +151,79 @@ void TableGrain::mass_at(std::span<const double> x, double t, std::span<double> 
     }
     m[k] = first_row ? ri : (1.0 - b) * ri + b * si;
   }
+}
+
+// Each point's x interval j and weight a, fixed with the points, so that a row at the points
+// is (1 - a) r_j + a r_j+1 (the end values outside the table as a = 0 at the first interval
+// and a = 1 at the last: the same doubles as row()); the two rows of the current time
+// interval at the points, formed again only when t leaves it.
+class TableGrain::PointSampler final : public GrainPointSampler {
+ public:
+  PointSampler(const TableGrain& g, std::vector<double> x) : g_(g), j_(x.size()), a_(x.size()), r_(x.size()), s_(x.size()) {
+    const std::vector<double>& xs = g.x_;
+    const std::size_t nx = xs.size();
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      if (x[k] <= xs.front()) {
+        j_[k] = 0;
+        a_[k] = 0.0;
+      } else if (x[k] >= xs.back()) {
+        j_[k] = nx - 2;
+        a_[k] = 1.0;
+      } else {
+        const std::size_t j = static_cast<std::size_t>(std::upper_bound(xs.begin(), xs.end(), x[k]) - xs.begin()) - 1;
+        j_[k] = j;
+        a_[k] = (x[k] - xs[j]) / (xs[j + 1] - xs[j]);  // row()'s weight
+      }
+    }
+  }
+  std::size_t size() const override { return j_.size(); }
+  void mass_at(double t, std::span<double> m) override {
+    const std::vector<double>& ts = g_.t_;
+    const std::size_t n = j_.size();
+    if (t >= ts.back() && !(t <= 0.0)) {
+      std::fill(m.begin(), m.begin() + static_cast<std::ptrdiff_t>(n), 0.0);
+      return;
+    }
+    if (t <= 0.0) {  // row 0 alone, as mass()
+      form(0);
+      std::copy(r_.begin(), r_.end(), m.begin());
+      return;
+    }
+    // mass()'s interval: the cached one when t is still inside it.
+    if (!(interval_ < ts.size() - 1 && ts[interval_] <= t && t < ts[interval_ + 1])) form(g_.time_interval(t));
+    const std::size_t i = interval_;
+    const double b = (t - ts[i]) / (ts[i + 1] - ts[i]);
+    const double c = 1.0 - b;
+    const double* r = r_.data();
+    const double* s = s_.data();
+    double* out = m.data();
+    for (std::size_t k = 0; k < n; ++k) out[k] = c * r[k] + b * s[k];
+  }
+
+ private:
+  // Rows i and i + 1 at the points (row i + 1 is row i's for the last row).
+  void form(std::size_t i) {
+    if (i == interval_) return;
+    const std::size_t nx = g_.x_.size();
+    const double* ri = &g_.m_[i * nx];
+    const double* si = i + 1 < g_.t_.size() ? ri + nx : ri;
+    for (std::size_t k = 0; k < j_.size(); ++k) {
+      const std::size_t j = j_[k];
+      const double a = a_[k];
+      r_[k] = (1.0 - a) * ri[j] + a * ri[j + 1];
+      s_[k] = (1.0 - a) * si[j] + a * si[j + 1];
+    }
+    interval_ = i;
+  }
+
+  const TableGrain& g_;
+  std::vector<std::size_t> j_;
+  std::vector<double> a_, r_, s_;
+  std::size_t interval_ = static_cast<std::size_t>(-1);  // none formed yet
+};
+
+std::unique_ptr<GrainPointSampler> TableGrain::point_sampler(std::vector<double> x) const {
+  return std::make_unique<PointSampler>(*this, std::move(x));
 }
 
 double TableGrain::rate(double x, double t) const {

@@ -23,6 +23,10 @@ class TableGrain final : public Grain {
   /// mass() at every point with the time row found once and the x entries walked from
   /// the previous point's (forward for increasing points).
   void mass_at(std::span<const double> x, double t, std::span<double> m) const override;
+  /// A sampler that keeps each point's x interval and the two time rows at the points
+  /// (formed again when t moves to another row interval), so that a time inside the
+  /// interval costs (1 - b) r_i + b r_i+1 per point: the doubles of mass().
+  std::unique_ptr<GrainPointSampler> point_sampler(std::vector<double> x) const override;
   double rate(double x, double t) const override;
   /// The first time the row is zero all over the segment.
   double burnout_time() const override { return burnout_; }
@@ -34,8 +38,11 @@ class TableGrain final : public Grain {
   const std::vector<double>& t() const { return t_; }
 
  private:
+  class PointSampler;
   // Row i of the table at x (linear between the x entries, end values outside).
   double row(std::size_t i, double x) const;
+  // The row interval of mass() at time t: i with t_i <= t < t_i+1 (0 < t < t_last).
+  std::size_t time_interval(double t) const;
 
   std::vector<double> x_, t_;
   std::vector<double> m_;  // row-major, t_.size() rows of x_.size() values
