@@ -236,6 +236,46 @@ void PortGrain::mass_at(std::span<const double> x, double t, std::span<double> m
   }
 }
 
+// Each point's station interval (interval(x), as mass() finds it), fixed with the points.
+class PortGrain::PointSampler final : public GrainPointSampler {
+ public:
+  PointSampler(const PortGrain& g, std::vector<double> x) : g_(g), x_(std::move(x)), j_(x_.size()) {
+    for (std::size_t k = 0; k < x_.size(); ++k) j_[k] = g.interval(x_[k]);
+  }
+  std::size_t size() const override { return x_.size(); }
+  void mass_at(double t, std::span<double> m) override {
+    const std::size_t n = x_.size();
+    if (t >= g_.burnout_) {
+      std::fill(m.begin(), m.begin() + static_cast<std::ptrdiff_t>(n), 0.0);
+      return;
+    }
+    const Slice& S = g_.slice(t);
+    const double R = g_.R_, rho_pi = g_.rho_ * kPi;
+    const double* r0 = S.r0.data();
+    const double* r1 = S.r1.data();
+    const bool faces = !g_.faces_.empty();
+    for (std::size_t k = 0; k < n; ++k) {
+      const double xk = x_[k];
+      if (faces && (xk < S.face_aft || xk > S.face_fwd)) {
+        m[k] = 0.0;
+        continue;
+      }
+      const std::size_t j = j_[k];
+      const double r = std::min(R, r0[j] + r1[j] * xk);
+      m[k] = rho_pi * (R * R - r * r);  // G4.2, as mass()
+    }
+  }
+
+ private:
+  const PortGrain& g_;
+  std::vector<double> x_;
+  std::vector<std::size_t> j_;
+};
+
+std::unique_ptr<GrainPointSampler> PortGrain::point_sampler(std::vector<double> x) const {
+  return std::make_unique<PointSampler>(*this, std::move(x));
+}
+
 double PortGrain::rate(double x, double t) const {
   if (t < 0.0 || t >= burnout_) return 0.0;
   const Slice& S = slice(t);

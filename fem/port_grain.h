@@ -37,6 +37,9 @@ class PortGrain final : public Grain {
   /// mass() at every point with the time slice taken once and the station intervals walked
   /// from the previous point's.
   void mass_at(std::span<const double> x, double t, std::span<double> m) const override;
+  /// A sampler that keeps each point's station interval, so a time costs the slice (once)
+  /// and the radius on the interval per point: the doubles of mass().
+  std::unique_ptr<GrainPointSampler> point_sampler(std::vector<double> x) const override;
   double rate(double x, double t) const override;
   /// The first time the propellant is gone everywhere (the burn's last row, refined to the
   /// instant the interpolated mass vanishes).
@@ -59,6 +62,7 @@ class PortGrain final : public Grain {
   const PortGrainHistory& history() const { return h_; }
 
  private:
+  class PointSampler;
   struct Time {  // the row interval holding t and the Hermite basis there
     std::size_t i;
     double h00, h10, h01, h11;   // values

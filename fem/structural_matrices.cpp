@@ -33,6 +33,17 @@ Mat6 field_matrix(Field f, const Mat2& bar, const Mat4& beam) {
   return k;
 }
 
+// The first k in [e, end) with x1[k] > x (end if none; std::upper_bound's answer): a few
+// steps from e first, as a grain's breakpoints (a port grain's stations) are often a few
+// elements apart, then a binary search over the rest.
+int first_ending_after(const double* x1, int e, int end, double x) {
+  const int stop = std::min(end, e + 8);
+  int k = e;
+  while (k < stop && !(x < x1[k])) ++k;
+  if (k < stop || k == end) return k;
+  return static_cast<int>(std::upper_bound(x1 + k, x1 + end, x) - x1);
+}
+
 }  // namespace
 
 std::vector<double> element_gauss_points(const Mesh& mesh, const GaussRule& rule) {
@@ -92,6 +103,7 @@ StructuralMatrices::StructuralMatrices(const Body& body, Field field, MassScheme
       tables_(quadrature_points),
       xq_(element_gauss_points(body.mesh(), tables_.rule())),
       mq_(quadrature_points),
+      xpiece_(quadrature_points),
       mq_all_(xq_.size()),
       block_(static_cast<std::size_t>(assembler_.element_dofs()) * assembler_.element_dofs()),
       sampler_(body, quadrature_points) {
@@ -471,6 +483,37 @@ void StructuralMatrices::fill_mass(double t, std::span<const double> m_q, Sparse
   add_point_masses(M);
 }
 
+void StructuralMatrices::cut_element_mass(int e, double t, ElementMass& out) {
+  // element_mass's split path with the grain asked once per piece (Grain::mass_at: the
+  // doubles of mass(), so the same sums as Body::line_mass point by point).
+  const double x0 = x0_[e], h = h_[e];
+  const GaussRule& rule = tables_.rule();
+  const int nq = rule.size();
+  const Grain& grain = body_.element_grain(e);
+  const double m_case = body_.element_section(e).case_mass;
+  out.total = 0.0;
+  out.bar.setZero();
+  out.beam.setZero();
+  const std::span<double> xs(xpiece_), ms(mq_);
+  for_each_smooth_piece(grain, x0, x1_[e], t, [&](double a, double b) {
+    for (int q = 0; q < nq; ++q) xs[q] = a + 0.5 * (b - a) * (rule.points[q] + 1.0);
+    grain.mass_at(xs, t, ms);
+    for (int q = 0; q < nq; ++q) {
+      const double xi = 2.0 * (xs[q] - x0) / h - 1.0;
+      const double dm = (m_case + ms[q]) * rule.weights[q] * 0.5 * (b - a);
+      out.total += dm;
+      if (has_axial(field())) {
+        const Vec2 n = bar_shape(xi);
+        out.bar.noalias() += dm * n * n.transpose();
+      }
+      if (has_lateral(field())) {
+        const Vec4 n = beam_shape(xi, h);
+        out.beam.noalias() += dm * n * n.transpose();
+      }
+    }
+  });
+}
+
 template <int N>
 inline void StructuralMatrices::write_block(int e, const double* ke, double* v) const {
   const int* start = assembler_.column_starts(e);
@@ -512,7 +555,7 @@ void StructuralMatrices::fill_mass_chained(double t, std::span<const double> m_q
       // The first breakpoint after the element's start; the elements that end at or before
       // it are smooth (uncut), as are those of a run without breakpoints.
       const double next = grain.next_breakpoint(x0_[e], t);
-      const int last = static_cast<int>(std::upper_bound(x1_.begin() + e, x1_.begin() + run.end, next) - x1_.begin());
+      const int last = first_ending_after(x1_.data(), e, run.end, next);
       if (last > e) {
         const std::size_t count = static_cast<std::size_t>(last - e);
         double* s = sums_.data();
@@ -551,7 +594,7 @@ void StructuralMatrices::fill_mass_chained(double t, std::span<const double> m_q
       // Element e ends after the breakpoint: cut when the breakpoint is inside it (else it
       // is at e's start, and the next pass asks the grain from there).
       if (x0_[e] < next) {
-        element_mass(e, t, [&](int el, double x) { return body_.line_mass(el, x, t); }, true, mq_.data(), em);
+        cut_element_mass(e, t, em);
         if constexpr (N == 4) {
           Eigen::Map<Mat4> out(block);
           out = em.beam;

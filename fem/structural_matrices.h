@@ -172,6 +172,9 @@ class StructuralMatrices {
   // The consistent mass of one field from sampled values with no clear: the uncut elements
   // of each run in batches between breakpoints, the cut ones piece by piece, every value
   // written (the first element to touch it) or added to (the others) in element order.
+  // element_mass of the line mass on an element that a breakpoint cuts (a piece by piece
+  // rule), the grain's values of each piece taken at once; the same doubles.
+  void cut_element_mass(int e, double t, ElementMass& out);
   template <int N>
   void fill_mass_chained(double t, std::span<const double> m_q, SparseMatrix& M);
   // Writes the N x N element block ke (column by column) of element e into v: the values an
@@ -185,6 +188,7 @@ class StructuralMatrices {
   KernelTables tables_;
   std::vector<double> xq_;
   std::vector<double> mq_;  // scratch: m at one element's Gauss points
+  std::vector<double> xpiece_;  // scratch: the Gauss points of a piece of a cut element
   std::vector<double> mq_all_;  // scratch: m at all Gauss points (fill_mass without a sampler)
   std::vector<double> block_;   // scratch: one element matrix, column by column
   SparseMatrix K_;

@@ -52,6 +52,42 @@ void TaperedGrain::mass_at(std::span<const double> x, double t, std::span<double
   }
 }
 
+namespace {
+
+// m_prop(x, 0) and t_b(x) at each point, as mass() forms them.
+class TaperedPointSampler final : public GrainPointSampler {
+ public:
+  TaperedPointSampler(std::vector<double> m0, std::vector<double> tb) : m0_(std::move(m0)), tb_(std::move(tb)) {}
+  std::size_t size() const override { return m0_.size(); }
+  void mass_at(double t, std::span<double> m) override {
+    const std::size_t n = m0_.size();
+    const double* m0 = m0_.data();
+    const double* tb = tb_.data();
+    double* out = m.data();
+    if (t <= 0.0) {
+      std::copy(m0, m0 + n, out);
+      return;
+    }
+    for (std::size_t i = 0; i < n; ++i) out[i] = t >= tb[i] ? 0.0 : m0[i] * (1.0 - t / tb[i]);
+  }
+
+ private:
+  std::vector<double> m0_, tb_;
+};
+
+}  // namespace
+
+std::unique_ptr<GrainPointSampler> TaperedGrain::point_sampler(std::vector<double> x) const {
+  std::vector<double> m0(x.size()), tb(x.size());
+  const double length = x_fwd_ - x_aft_;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double s = std::clamp((x[i] - x_aft_) / length, 0.0, 1.0);  // mass_at's fraction
+    m0[i] = m_aft_ + (m_fwd_ - m_aft_) * s;
+    tb[i] = t_aft_ + (t_fwd_ - t_aft_) * s;
+  }
+  return std::make_unique<TaperedPointSampler>(std::move(m0), std::move(tb));
+}
+
 double TaperedGrain::rate(double x, double t) const {
   const double s = fraction(x);
   const double tb = t_aft_ + (t_fwd_ - t_aft_) * s;

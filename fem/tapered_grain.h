@@ -21,6 +21,9 @@ class TaperedGrain final : public Grain {
   double mass(double x, double t) const override;
   /// mass() at every point, inlined: no call per point.
   void mass_at(std::span<const double> x, double t, std::span<double> m) const override;
+  /// A sampler that keeps m_prop(x, 0) and t_b(x) at each point: a time costs one
+  /// quotient per point (the doubles of mass()).
+  std::unique_ptr<GrainPointSampler> point_sampler(std::vector<double> x) const override;
   double rate(double x, double t) const override;
   double burnout_time() const override;
   bool uniform_in_x() const override { return m_aft_ == m_fwd_ && t_aft_ == t_fwd_; }
