@@ -485,7 +485,7 @@ void StructuralMatrices::fill_mass(double t, std::span<const double> m_q, Sparse
 
 void StructuralMatrices::cut_element_mass(int e, double t, ElementMass& out) {
   // element_mass's split path with the grain asked once per piece (Grain::mass_at: the
-  // doubles of mass(), so the same sums as Body::line_mass point by point).
+  // doubles of mass(), so the same densities as Body::line_mass point by point).
   const double x0 = x0_[e], h = h_[e];
   const GaussRule& rule = tables_.rule();
   const int nq = rule.size();
@@ -502,13 +502,20 @@ void StructuralMatrices::cut_element_mass(int e, double t, ElementMass& out) {
       const double xi = 2.0 * (xs[q] - x0) / h - 1.0;
       const double dm = (m_case + ms[q]) * rule.weights[q] * 0.5 * (b - a);
       out.total += dm;
+      // dm (N N^T), not (dm N) N^T: the products n_a n_b are the same doubles both ways
+      // round, so the element matrix and M mirror exactly (the effective solver's
+      // symmetry check then passes on its fast equality test).
+      // (Eigen would move a scalar of the product expression into its left factor, so the
+      // outer product is formed first.)
       if (has_axial(field())) {
         const Vec2 n = bar_shape(xi);
-        out.bar.noalias() += dm * n * n.transpose();
+        const Mat2 nn = n * n.transpose();
+        out.bar.noalias() += dm * nn;
       }
       if (has_lateral(field())) {
         const Vec4 n = beam_shape(xi, h);
-        out.beam.noalias() += dm * n * n.transpose();
+        const Mat4 nn = n * n.transpose();
+        out.beam.noalias() += dm * nn;
       }
     }
   });

@@ -173,7 +173,7 @@ class StructuralMatrices {
   // of each run in batches between breakpoints, the cut ones piece by piece, every value
   // written (the first element to touch it) or added to (the others) in element order.
   // element_mass of the line mass on an element that a breakpoint cuts (a piece by piece
-  // rule), the grain's values of each piece taken at once; the same doubles.
+  // rule), the grain's values of each piece taken at once, the sums exactly symmetric.
   void cut_element_mass(int e, double t, ElementMass& out);
   template <int N>
   void fill_mass_chained(double t, std::span<const double> m_q, SparseMatrix& M);

@@ -50,3 +50,8 @@ vmbeam_add_test(fem_exact_symmetry_tests LABEL unit
 vmbeam_add_test(fem_line_mass_sampler_tests LABEL unit
   SOURCES test_line_mass_sampler.cpp
   LIBS vmbeam_fem)
+# The batched consistent refill of non-uniform grains against an element-by-element assembly
+# on three segments, and every grain's point sampler against its mass() across time intervals.
+vmbeam_add_test(fem_grain_refill_tests LABEL unit
+  SOURCES test_grain_refill.cpp
+  LIBS vmbeam_fem)
