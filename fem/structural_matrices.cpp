@@ -502,23 +502,21 @@ void StructuralMatrices::cut_element_mass(int e, double t, ElementMass& out) {
       const double xi = 2.0 * (xs[q] - x0) / h - 1.0;
       const double dm = (m_case + ms[q]) * rule.weights[q] * 0.5 * (b - a);
       out.total += dm;
-      // dm (N N^T), not (dm N) N^T: the products n_a n_b are the same doubles both ways
-      // round, so the element matrix and M mirror exactly (the effective solver's
-      // symmetry check then passes on its fast equality test).
-      // (Eigen would move a scalar of the product expression into its left factor, so the
-      // outer product is formed first.)
       if (has_axial(field())) {
         const Vec2 n = bar_shape(xi);
-        const Mat2 nn = n * n.transpose();
-        out.bar.noalias() += dm * nn;
+        out.bar.noalias() += dm * n * n.transpose();
       }
       if (has_lateral(field())) {
         const Vec4 n = beam_shape(xi, h);
-        const Mat4 nn = n * n.transpose();
-        out.beam.noalias() += dm * nn;
+        out.beam.noalias() += dm * n * n.transpose();
       }
     }
   });
+  // (dm N) N^T rounds entry (a, b) and (b, a) differently; the upper triangle mirrored, so
+  // that M mirrors exactly (the effective solver's symmetry check then passes on its fast
+  // equality test instead of the tolerance pass).
+  out.bar = out.bar.selfadjointView<Eigen::Lower>();
+  out.beam = out.beam.selfadjointView<Eigen::Lower>();
 }
 
 template <int N>
