@@ -559,6 +559,7 @@ void StructuralMatrices::fill_mass_chained(double t, std::span<const double> m_q
     while (e < run.end) {
       // The first breakpoint after the element's start; the elements that end at or before
       // it are smooth (uncut), as are those of a run without breakpoints.
+      const int asked = e;
       const double next = grain.next_breakpoint(x0_[e], t);
       const int last = first_ending_after(x1_.data(), e, run.end, next);
       if (last > e) {
@@ -597,8 +598,10 @@ void StructuralMatrices::fill_mass_chained(double t, std::span<const double> m_q
         if (e == run.end) break;
       }
       // Element e ends after the breakpoint: cut when the breakpoint is inside it (else it
-      // is at e's start, and the next pass asks the grain from there).
-      if (x0_[e] < next) {
+      // is at e's start, and the next pass asks the grain from there). The element the
+      // grain was asked at is cut whatever the answer, as before (a breakpoint not after x
+      // leaves it to the piece loop's guard).
+      if (x0_[e] < next || e == asked) {
         cut_element_mass(e, t, em);
         if constexpr (N == 4) {
           Eigen::Map<Mat4> out(block);
