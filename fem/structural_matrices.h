@@ -1,6 +1,7 @@
 // K, M(t) and K_G(P) of a body for one field, and the line mass sampled at their Gauss points.
 #pragma once
 
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -19,8 +20,10 @@ std::vector<double> element_gauss_points(const Mesh& mesh, const GaussRule& rule
 /// order of StructuralMatrices::quadrature_x()), each grain asked once per run of its
 /// elements (Grain::mass_at). The axial and lateral fields refill M(t) from the same values
 /// at the same times, so one sampler made by the transient's set-up and handed to both
-/// evaluates the grains once per step instead of once per field (dyn::FieldSystem). Used
-/// from one thread (the transient's), as the grains are.
+/// evaluates the grains once per step instead of once per field (dyn::FieldSystem). Each run
+/// has its grain's point sampler (Grain::point_sampler), which may cache what depends on the
+/// points, so a sampler is used from one thread (the transient's); the grains are not
+/// changed by it.
 class LineMassSampler {
  public:
   /// The Gauss points of `quadrature_points` per element on the body's mesh.
@@ -33,15 +36,16 @@ class LineMassSampler {
   const std::vector<double>& x() const { return x_; }
   /// m at the Gauss points at time t into m (x().size() values), each the same double as
   /// Body::line_mass at that point.
-  void evaluate(double t, std::span<double> m) const;
+  void evaluate(double t, std::span<double> m);
   /// m at the Gauss points at time t: evaluated when t is not the time of the last call,
   /// else that call's values (they depend on t alone). Valid until the next call.
   std::span<const double> at(double t);
 
  private:
-  struct Run {  // consecutive elements of one segment: one mass_at call
+  struct Run {  // consecutive elements of one segment: one point sampler
     int segment = 0;
     std::size_t first = 0, count = 0;  // Gauss points
+    std::unique_ptr<GrainPointSampler> grain;
   };
   const Body& body_;
   int nq_;
@@ -165,6 +169,18 @@ class StructuralMatrices {
   void update_mass_coefficients(double t);
   // Adds the field's element matrix from its bar and beam parts into A's values.
   void add_element(int e, const Mat2& bar, const Mat4& beam, SparseMatrix& A) const;
+  // The consistent mass of one field from sampled values with no clear: the uncut elements
+  // of each run in batches between breakpoints, the cut ones piece by piece, every value
+  // written (the first element to touch it) or added to (the others) in element order.
+  // element_mass of the line mass on an element that a breakpoint cuts (a piece by piece
+  // rule), the grain's values of each piece taken at once, the sums exactly symmetric.
+  void cut_element_mass(int e, double t, ElementMass& out);
+  template <int N>
+  void fill_mass_chained(double t, std::span<const double> m_q, SparseMatrix& M);
+  // Writes the N x N element block ke (column by column) of element e into v: the values an
+  // earlier element has written are added to, the rest are set (written_prefix_).
+  template <int N>
+  void write_block(int e, const double* ke, double* v) const;
 
   const Body& body_;
   Assembler assembler_;
@@ -172,6 +188,7 @@ class StructuralMatrices {
   KernelTables tables_;
   std::vector<double> xq_;
   std::vector<double> mq_;  // scratch: m at one element's Gauss points
+  std::vector<double> xpiece_;  // scratch: the Gauss points of a piece of a cut element
   std::vector<double> mq_all_;  // scratch: m at all Gauss points (fill_mass without a sampler)
   std::vector<double> block_;   // scratch: one element matrix, column by column
   SparseMatrix K_;
@@ -194,10 +211,22 @@ class StructuralMatrices {
   std::vector<MassTerm> mass_terms_;
   std::vector<double> mass_coef_, rate_coef_;
   std::vector<double> unit_geometric_;  // element_count * element_dofs^2, pattern order
-  // The one-pass K = K_EI + K_G (lateral field, column runs): per element and column, how
-  // many leading values of its run an earlier element has written (the rest are first
-  // touched here); empty when the runs do not cover the pattern that way.
-  std::vector<unsigned char> touched_prefix_;
+  // Per element and column of a single field's column runs, how many leading values of the
+  // run an earlier element has written (the rest are first touched here); empty when the
+  // runs do not cover the pattern that way. Used by the one-pass K = K_EI + K_G (lateral)
+  // and the consistent mass written without a clear (fill_mass_chained).
+  std::vector<unsigned char> written_prefix_;
+  // fill_mass_chained: runs of consecutive elements of one grain, each starting where the
+  // one before ends (a chain), so that a breakpoint found once holds for the elements up to
+  // it; the element ends and lengths; scratch for the packed sums of a batch.
+  struct MassRun {
+    const Grain* grain = nullptr;
+    int first = 0, end = 0;  // elements [first, end)
+  };
+  bool chained_mass_ = false;
+  std::vector<MassRun> mass_runs_;
+  std::vector<double> x0_, x1_, h_;
+  std::vector<double> sums_;
   LineMassSampler sampler_;  // for fill_mass(t, M): evaluated afresh at every call
 };
 
