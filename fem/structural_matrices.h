@@ -169,12 +169,12 @@ class StructuralMatrices {
   void update_mass_coefficients(double t);
   // Adds the field's element matrix from its bar and beam parts into A's values.
   void add_element(int e, const Mat2& bar, const Mat4& beam, SparseMatrix& A) const;
-  // The consistent mass of one field from sampled values with no clear: the uncut elements
-  // of each run in batches between breakpoints, the cut ones piece by piece, every value
-  // written (the first element to touch it) or added to (the others) in element order.
   // element_mass of the line mass on an element that a breakpoint cuts (a piece by piece
   // rule), the grain's values of each piece taken at once, the sums exactly symmetric.
   void cut_element_mass(int e, double t, ElementMass& out);
+  // The consistent mass of one field from sampled values with no clear: the uncut elements
+  // of each run in batches between breakpoints, the cut ones piece by piece, every value
+  // written (the first element to touch it) or added to (the others) in element order.
   template <int N>
   void fill_mass_chained(double t, std::span<const double> m_q, SparseMatrix& M);
   // Writes the N x N element block ke (column by column) of element e into v: the values an
