@@ -69,7 +69,7 @@ void BandedFactor::analyze(const Eigen::SparseMatrix<double>& pattern, Kind kind
   ab_.assign(static_cast<std::size_t>(ldab_) * std::max(n_, 1) + (kind_ == Kind::tridiagonal ? n_ : 0), 0.0);
   ipiv_.assign(kind_ == Kind::lu ? static_cast<std::size_t>(n_) : 0, 0);
   inv_d_.assign(static_cast<std::size_t>(n_), 0.0);
-  std::vector<int> position(static_cast<std::size_t>(pattern.nonZeros()), -1);  // place in ab_, -1: other triangle
+  position_.assign(static_cast<std::size_t>(pattern.nonZeros()), -1);
   const int* outer = pattern.outerIndexPtr();
   const int* inner = pattern.innerIndexPtr();
   for (int j = 0; j < n_; ++j) {
@@ -77,46 +77,41 @@ void BandedFactor::analyze(const Eigen::SparseMatrix<double>& pattern, Kind kind
       const int i = inner[p];
       switch (kind_) {
         case Kind::tridiagonal:  // d_j = a_jj at j, e_j = a_{j+1,j} at n + j
-          if (i == j) position[p] = j;
-          else if (i == j + 1) position[p] = n_ + j;
+          if (i == j) position_[p] = j;
+          else if (i == j + 1) position_[p] = n_ + j;
           break;
         case Kind::cholesky:  // AB(1 + i - j, j) = A(i, j) for j <= i <= j + kd
-          if (i >= j) position[p] = j * ldab_ + (i - j);
+          if (i >= j) position_[p] = j * ldab_ + (i - j);
           break;
         case Kind::lu:  // AB(kl + ku + 1 + i - j, j) = A(i, j); rows 1..kl hold the fill
-          position[p] = j * ldab_ + band_.lower + band_.upper + i - j;
+          position_[p] = j * ldab_ + band_.lower + band_.upper + i - j;
           break;
       }
     }
   }
-  // The load map: every entry's place, the other triangle's sent to one spare slot past the
-  // band, so that a general load is a branch-free scatter.
-  const int spare = static_cast<int>(ab_.size());
-  ab_.push_back(0.0);
-  load_target_.resize(position.size());
-  for (std::size_t p = 0; p < position.size(); ++p) load_target_[p] = position[p] >= 0 ? position[p] : spare;
-  column_start_.assign(outer, outer + n_ + 1);
-  diagonal_.assign(static_cast<std::size_t>(n_), -1);
-  // Runs: every column's rows are consecutive and sorted, and every entry has its mirror (the
-  // chain of a slender body). A symmetric kind then loads a column as the run from its
-  // diagonal down, with no map, and checks the run above against the band already loaded.
-  runs_ = kind_ != Kind::lu;
-  for (int j = 0; j < n_ && runs_; ++j) {
-    const int first = outer[j], last = outer[j + 1];
-    for (int p = first; p < last; ++p) {
-      if (p > first && inner[p] != inner[p - 1] + 1) runs_ = false;
-      if (inner[p] == j) diagonal_[j] = p;
+  source_.clear();
+  target_.clear();
+  for (std::size_t p = 0; p < position_.size(); ++p) {
+    if (position_[p] >= 0) {
+      source_.push_back(static_cast<int>(p));
+      target_.push_back(position_[p]);
     }
-    if (diagonal_[j] < 0 || last - diagonal_[j] > ldab_ + (kind_ == Kind::tridiagonal ? 1 : 0)) runs_ = false;
   }
-  for (int j = 0; j < n_ && runs_; ++j) {
-    // (i, j) above the diagonal has its mirror (j, i) when column i reaches down to row j, and
-    // (i, j) below it when column i reaches up to row j.
+  // A gap inside a column's stored rows of the lower triangle (a place between two entries
+  // of one column) lies inside the row envelope, where L D L^T fills: such a band is cleared
+  // before each refill. Below a column's last entry there is no fill (the rows there start
+  // further right), so a chain's columns, one run of rows each, need no clear.
+  gaps_ = false;
+  for (int j = 0; j < n_ && kind_ != Kind::lu; ++j) {
+    int previous = -1;
     for (int p = outer[j]; p < outer[j + 1]; ++p) {
       const int i = inner[p];
-      if (i < j && outer[i + 1] - diagonal_[i] <= j - i) runs_ = false;
-      if (i > j && diagonal_[i] - outer[i] < i - j) runs_ = false;
+      if (i < j) continue;
+      if (previous >= 0 && i != previous + 1) gaps_ = true;
+      previous = i;
     }
+    if (previous >= 0 && previous != j && std::find(inner + outer[j], inner + outer[j + 1], j) == inner + outer[j + 1])
+      gaps_ = true;  // no diagonal entry: the place (j, j) is a gap
   }
   lapack_ = kernel == Kernel::lapack || kind_ == Kind::lu || kd > 4;
   split_ = lapack_ ? 0 : twisted_split(n_, kind_ == Kind::tridiagonal ? 1 : ldab_ - 1);
@@ -126,104 +121,22 @@ void BandedFactor::analyze(const Eigen::SparseMatrix<double>& pattern, Kind kind
 }
 
 int BandedFactor::factorize(const Eigen::SparseMatrix<double>& A) {
-  if (A.nonZeros() != static_cast<Eigen::Index>(load_target_.size())) {
+  if (A.nonZeros() != static_cast<Eigen::Index>(position_.size())) {
     throw std::invalid_argument("BandedFactor::factorize: the matrix is not on the analysed pattern");
   }
-  begin_load();
-  load(A.valuePtr(), 0, n_);
-  return factorize_loaded(A);
-}
-
-void BandedFactor::begin_load() {
   factored_ = false;
-  // The band's places that are not entries of A must hold zeros when the factorization
-  // starts, but the last factorization may have written fill there: LU's row interchanges,
-  // and L D L^T inside a gap of a column (a place between two entries of it). A load of runs
-  // writes each column's places whole (zeros below the run, where a run pattern has no fill);
-  // any other load rewrites the pattern's places only, so the band is cleared first. After a
-  // failed factorization it is cleared whatever the load.
-  if (clear_ || !checks_mirrors()) std::fill(ab_.begin(), ab_.end(), 0.0);
-  clear_ = false;
-}
-
-bool BandedFactor::load(const double* values, int first_column, int last_column) {
-  factored_ = false;
-  if (runs_ && kind_ == Kind::tridiagonal) return load_tridiagonal_runs(values, first_column, last_column);
-  if (runs_) {
-    switch (ldab_) {
-      case 1: return load_band_runs<1>(values, first_column, last_column);
-      case 2: return load_band_runs<2>(values, first_column, last_column);
-      case 3: return load_band_runs<3>(values, first_column, last_column);
-      case 4: return load_band_runs<4>(values, first_column, last_column);
-      case 5: return load_band_runs<5>(values, first_column, last_column);
-      default: break;
-    }
-  }
-  const int* __restrict to = load_target_.data();
-  double* __restrict ab = ab_.data();
-  for (int p = column_start_[first_column]; p < column_start_[last_column]; ++p) ab[to[p]] = values[p];
-  return true;
-}
-
-bool BandedFactor::checks_mirrors() const {
-  return runs_ && (kind_ == Kind::tridiagonal || ldab_ <= 5);
-}
-
-// Column j: d_j and e_j from the run at the diagonal; the entry above it against e_{j-1}.
-bool BandedFactor::load_tridiagonal_runs(const double* __restrict s, int first_column, int last_column) {
-  double* __restrict d = ab_.data();
-  double* __restrict e = d + n_;
-  const int* __restrict start = column_start_.data();
-  const int* __restrict diag = diagonal_.data();
-  bool differ = false;
-  for (int j = first_column; j < last_column; ++j) {
-    const int p = diag[j];
-    d[j] = s[p];
-    if (start[j + 1] - p > 1) e[j] = s[p + 1];
-    if (p > start[j]) differ |= s[p - 1] != e[j - 1];
-  }
-  return !differ;
-}
-
-// Column j: AB(r, j) = A(j + r, j) from the run at the diagonal, zero below the run; the run
-// above the diagonal, A(j - r, j), against AB(r, j - r) = A(j, j - r).
-template <int LD>
-bool BandedFactor::load_band_runs(const double* __restrict s, int first_column, int last_column) {
-  double* __restrict ab = ab_.data();
-  const int* __restrict start = column_start_.data();
-  const int* __restrict diag = diagonal_.data();
-  const int entries = start[n_];
-  bool differ = false;
-  for (int j = first_column; j < last_column; ++j) {
-    const int p = diag[j];
-    const int below = start[j + 1] - p, above = p - start[j];
-    double* __restrict col = ab + static_cast<std::size_t>(j) * LD;
-    if (j >= LD && p + LD <= entries) {
-      // Inside the matrix every read below is in the arrays: full-width reads, the entries
-      // outside the runs masked (a fixed-width body the compiler unrolls).
-      for (int r = 0; r < LD; ++r) {
-        const double v = s[p + r];
-        col[r] = r < below ? v : 0.0;
-      }
-      for (int r = 1; r < LD; ++r) {
-        const bool in_run = r <= above;
-        differ |= in_run & (s[p - r] != ab[static_cast<std::size_t>(j - r) * LD + r]);
-      }
-      continue;
-    }
-    for (int r = 0; r < LD; ++r) col[r] = r < below ? s[p + r] : 0.0;
-    for (int r = 1; r <= above; ++r) differ |= s[p - r] != ab[static_cast<std::size_t>(j - r) * LD + r];
-  }
-  return !differ;
-}
-
-int BandedFactor::factorize_loaded(const Eigen::SparseMatrix<double>& A) {
-  if (A.nonZeros() != static_cast<Eigen::Index>(load_target_.size())) {
-    throw std::invalid_argument("BandedFactor::factorize_loaded: the matrix is not on the analysed pattern");
-  }
-  factored_ = false;
+  // Only the pattern's places are rewritten where the factor leaves the others exactly 0: in
+  // a symmetric band below each column's last entry (an entry of L there is a sum of products
+  // with structural zeros). LU's row interchanges and the fill in a gap inside a column
+  // (gaps_) write the other places, so such a band is cleared first.
+  if (clear_ || gaps_) std::fill(ab_.begin(), ab_.end(), 0.0);
+  clear_ = kind_ == Kind::lu;
   const double* a = A.valuePtr();
+  const int* src = source_.data();
+  const int* dst = target_.data();
   double* ab = ab_.data();
+  const std::size_t entries = source_.size();
+  for (std::size_t k = 0; k < entries; ++k) ab[dst[k]] = a[src[k]];
   int info = 0;
   if (n_ == 0) return 0;
   if (!lapack_) {
@@ -235,7 +148,7 @@ int BandedFactor::factorize_loaded(const Eigen::SparseMatrix<double>& A) {
       // cleared first: past a zero pivot the twisted chains wrote 0 * inf into the places
       // outside the pattern, which a reload of the pattern's places would leave.
       std::fill(ab_.begin(), ab_.end(), 0.0);
-      load(a, 0, n_);
+      for (std::size_t k = 0; k < entries; ++k) ab[dst[k]] = a[src[k]];
       info = factor_kernel(0);
     }
     if (info != 0) clear_ = true;

@@ -61,23 +61,6 @@ class BandedFactor {
   /// kinds: A is not positive definite) or exactly zero (lu: A is singular).
   int factorize(const Eigen::SparseMatrix<double>& A);
 
-  /// factorize() in parts, for a caller that forms A's values in blocks of columns and hands
-  /// each block over while it is still in cache: begin_load(), then load() for consecutive
-  /// column ranges from column 0 that together cover the matrix, then factorize_loaded(A) with
-  /// A holding the same values (it reloads them only for the natural-order retry of a failed
-  /// pivot).
-  void begin_load();
-  /// Copies A's values (`values`, A's value array) of columns [first_column, last_column) into
-  /// the band. With checks_mirrors(), also compares each entry above the diagonal in them with
-  /// its mirror below (loaded with its own column before) and returns false if one differs
-  /// (not to the last bit); otherwise returns true.
-  bool load(const double* values, int first_column, int last_column);
-  /// True when load() compares the triangles: a symmetric kind whose every column is one run
-  /// of consecutive rows with every entry mirrored (the chain of a slender body).
-  bool checks_mirrors() const;
-  /// Factors what was loaded; returns as factorize().
-  int factorize_loaded(const Eigen::SparseMatrix<double>& A);
-
   /// Solves A x = b with the last successful factor; x must be pre-sized (it may be b).
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x);
 
@@ -95,9 +78,6 @@ class BandedFactor {
   template <int KD>
   void solve_band(double* __restrict x) const;
   int factor_tridiagonal(int split);
-  bool load_tridiagonal_runs(const double* __restrict s, int first_column, int last_column);
-  template <int LD>
-  bool load_band_runs(const double* __restrict s, int first_column, int last_column);
   void solve_tridiagonal(double* __restrict x) const;
 
   Kind kind_ = Kind::cholesky;
@@ -105,17 +85,16 @@ class BandedFactor {
   int n_ = 0;
   int ldab_ = 0;               // leading dimension of the band array
   std::vector<double> ab_;     // band storage (cholesky, lu), or d then e (tridiagonal)
-  std::vector<int> column_start_;  // the pattern's column starts (value positions)
-  std::vector<int> diagonal_;      // value position of (j, j)
-  bool runs_ = false;              // every column one run of consecutive rows, all mirrored
-  std::vector<int> load_target_;  // place in ab_ of each pattern entry; the other triangle's: one spare slot at the end
+  std::vector<int> position_;  // place in ab_ of each pattern entry, or -1 (other triangle)
+  std::vector<int> source_, target_;  // the entries with a place: value index -> ab_ index
   std::vector<int> ipiv_;      // lu's row interchanges
   std::vector<double> inv_d_;  // 1 / d_j of this file's L D L^T kernels
   int split_ = 0;       // first middle row of the kernels' twisted order, 0: natural order
   int split_used_ = 0;  // the order of the factor held now (a failed twisted one falls back)
   bool factored_ = false;
   bool lapack_ = true;
-  bool clear_ = true;  // ab_ must be zeroed before the next load whatever its kind (after a failure)
+  bool clear_ = true;  // ab_ must be zeroed before the next refill (LU fill, or a failure)
+  bool gaps_ = false;  // a column of the lower triangle has a gap between entries: it fills
 };
 
 }  // namespace vmbeam::numerics

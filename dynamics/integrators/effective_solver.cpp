@@ -148,25 +148,6 @@ void EffectiveSolver::analyze(const SparseMatrix& pattern, bool symmetric) {
     policy_ = factor_->cheap_refactorization() ? RefactorPolicy::every_change : RefactorPolicy::when_drifted;
   }
   if (!check_symmetry_) policy_ = RefactorPolicy::every_change;  // CG needs an SPD matrix
-  // A blocked load overwrites the factor, which PCG would still need as preconditioner.
-  streaming_ = factor_->loads_in_blocks() && policy_ == RefactorPolicy::every_change;
-  mirrors_by_factor_ = streaming_ && factor_->checks_mirrors();
-  // Blocks of whole columns small enough that S, M, C, K and the factored values of one block
-  // stay in the level-2 cache together, with the mirrored pairs whose later entry falls in
-  // each (pairs_ is in the order of that entry).
-  blocks_.clear();
-  std::size_t pair = 0;
-  for (Eigen::Index j = 0; j < n;) {
-    Block blk{j, j, outer[j], outer[j], pair, pair};
-    while (blk.last_column < n && (blk.last_column == j || outer[blk.last_column + 1] - blk.first <= kBlockEntries))
-      ++blk.last_column;
-    blk.last = outer[blk.last_column];
-    while (blk.pair_last < pair_p_.size() && pair_p_[blk.pair_last] < blk.last) ++blk.pair_last;
-    pair = blk.pair_last;
-    blocks_.push_back(blk);
-    j = blk.last_column;
-  }
-  loaded_ = false;
   analyzed_ = true;
   refused_ = false;
   factored_ = false;
@@ -177,23 +158,6 @@ void EffectiveSolver::analyze(const SparseMatrix& pattern, bool symmetric) {
 
 void EffectiveSolver::set_matrix(double c_m, const SparseMatrix& M, double c_c,
                                  const SparseMatrix& C, double c_k, const SparseMatrix& K) {
-  form(c_m, M, c_c, C, c_k, K, nullptr);
-}
-
-void EffectiveSolver::set_matrix_and_residual(double c_m, const SparseMatrix& M, double c_c,
-                                              const SparseMatrix& C, double c_k, const SparseMatrix& K,
-                                              const Eigen::VectorXd* v, const Eigen::VectorXd& u,
-                                              Eigen::VectorXd& y) {
-  const Eigen::Index n = S_.rows();
-  if (y.size() != n || u.size() != n || (v != nullptr && v->size() != n)) {
-    throw std::invalid_argument("EffectiveSolver::set_matrix_and_residual: vectors of the wrong size");
-  }
-  const Residual residual{&y, v, &u};
-  form(c_m, M, c_c, C, c_k, K, &residual);
-}
-
-void EffectiveSolver::form(double c_m, const SparseMatrix& M, double c_c, const SparseMatrix& C,
-                           double c_k, const SparseMatrix& K, const Residual* residual) {
   if (!analyzed_) throw std::logic_error("EffectiveSolver::set_matrix before analyze()");
   // Cheap per-step guard; the element-by-element pattern check belongs to set-up.
   if (M.nonZeros() != S_.nonZeros() || C.nonZeros() != S_.nonZeros() ||
@@ -201,86 +165,64 @@ void EffectiveSolver::form(double c_m, const SparseMatrix& M, double c_c, const 
     throw std::invalid_argument(
         "EffectiveSolver::set_matrix: matrices do not share the analysed pattern");
   }
+  const Eigen::Index nnz = S_.nonZeros();
   double* s = S_.valuePtr();
   s_stale_ = false;
   const double* m = M.valuePtr();
   const double* c = C.valuePtr();
   const double* k = K.valuePtr();
-  const double* f = F_.valuePtr();
   // One loop per combination of non-zero coefficients, so that each vectorizes (a skipped
   // term is not read: 0 * inf would be a NaN).
   const int terms = (c_m != 0.0 ? 1 : 0) | (c_c != 0.0 ? 2 : 0) | (c_k != 0.0 ? 4 : 0);
+  switch (terms) {
+    case 0: std::fill(s, s + nnz, 0.0); break;
+    case 1: combine<true, false, false>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    case 2: combine<false, true, false>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    case 3: combine<true, true, false>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    case 4: combine<false, false, true>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    case 5: combine<true, false, true>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    case 6: combine<false, true, true>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+    default: combine<true, true, true>(s, nnz, c_m, m, c_c, c, c_k, k); break;
+  }
   coefficients_[0] = c_m;
   coefficients_[1] = c_c;
   coefficients_[2] = c_k;
-  // Block by block, each step on values still in cache: S formed; compared with the factored
-  // values until one differs (exact comparison on purpose: an unchanged matrix, constant mass
-  // and step, reuses its factor); its mirrored pairs compared; and, for a backend that takes
-  // them so, handed to the factor. On a large mesh S does not fit in cache, and the check and
-  // the copy into band storage were two more passes over it through memory.
+  // Exact comparison on purpose: an unchanged matrix (constant mass, constant step) must reuse
+  // its factor for a direct solve, anything else goes through PCG or a refactorization.
   differs_from_factor_ = !factored_;
-  loaded_ = false;
-  bool pairs_differ = false;
-  const int* __restrict pp = pair_p_.data();
-  const int* __restrict pq = pair_q_.data();
-  for (const Block& blk : blocks_) {
-    const Eigen::Index lo = blk.first, len = blk.last - blk.first;
-    switch (terms) {
-      case 0: std::fill(s + lo, s + blk.last, 0.0); break;
-      case 1: combine<true, false, false>(s + lo, len, c_m, m + lo, c_c, c + lo, c_k, k + lo); break;
-      case 2: combine<false, true, false>(s + lo, len, c_m, m + lo, c_c, c + lo, c_k, k + lo); break;
-      case 3: combine<true, true, false>(s + lo, len, c_m, m + lo, c_c, c + lo, c_k, k + lo); break;
-      case 4: combine<false, false, true>(s + lo, len, c_m, m + lo, c_c, c + lo, c_k, k + lo); break;
-      case 5: combine<true, false, true>(s + lo, len, c_m, m + lo, c_c, c + lo, c_k, k + lo); break;
-      case 6: combine<false, true, true>(s + lo, len, c_m, m + lo, c_c, c + lo, c_k, k + lo); break;
-      default: combine<true, true, true>(s + lo, len, c_m, m + lo, c_c, c + lo, c_k, k + lo); break;
-    }
-    if (residual != nullptr) {
-      if (residual->v != nullptr) {
-        subtract_symmetric_products(C, *residual->v, K, *residual->u, *residual->y, blk.first_column, blk.last_column);
-      } else {
-        subtract_symmetric_product(K, *residual->u, *residual->y, blk.first_column, blk.last_column);
+  if (factored_) {
+    const double* f = F_.valuePtr();
+    for (Eigen::Index i = 0; i < nnz; ++i) {
+      if (s[i] != f[i]) {
+        differs_from_factor_ = true;
+        break;
       }
     }
-    if (!differs_from_factor_) {
-      // Blocks equal to the factored matrix were checked when it was formed.
-      if (std::equal(s + lo, s + blk.last, f + lo)) continue;
-      differs_from_factor_ = true;
-    }
-    if (streaming_) {
-      if (!loaded_) {
-        // The factor held is overwritten from here on: it is gone whatever follows.
-        factored_ = false;
-        factor_->begin_load();
-        factor_->load(S_, 0, blk.first_column);  // the blocks before, equal to the factored matrix
-        loaded_ = true;
-      }
-      // The backend compares the triangles as it copies one, over the band just written.
-      if (mirrors_by_factor_) {
-        pairs_differ |= !factor_->load(S_, blk.first_column, blk.last_column);
-        continue;
-      }
-      factor_->load(S_, blk.first_column, blk.last_column);
-    }
-    // A pair's mirror lies before it in the value order, so in this block or an earlier one.
-    for (std::size_t i = blk.pair_first; i < blk.pair_last; ++i) pairs_differ |= s[pp[i]] != s[pq[i]];
   }
-  // Equal pairs pass whatever the tolerance (NaN pairs differ and are judged by tolerance).
-  refused_ = check_symmetry_ && differs_from_factor_ &&
-             ((pairs_differ && !pairs_within_tolerance()) || !unmirrored_within_tolerance());
+  // A matrix equal to the factored one was checked when it was formed.
+  refused_ = check_symmetry_ && differs_from_factor_ && !symmetric();
   if (refused_) throw_asymmetry(c_m, M, c_c, C, c_k, K);
 }
 
 // One branch-free pass over the mirrored pairs: |a - b| <= tol max(|a|, |b|, sqrt|d_i d_j|),
-// compared in squares (no square root, no division; values below 1e150 do not overflow). A
-// NaN passes here (and fails the factorization). Runs only when some pair differs: a
-// symmetric assembly gives mirror entries the same sums in the same order, so they are
-// usually equal to the last bit, which set_matrix checks first.
-bool EffectiveSolver::pairs_within_tolerance() const {
+// compared in squares (no square root, no division; values below 1e150 do not overflow), then
+// the entries without a mirror against zero. A NaN passes here (and fails the factorization).
+bool EffectiveSolver::symmetric() const {
   const double* __restrict s = S_.valuePtr();
   const double tol2 = options_.symmetry_tolerance * options_.symmetry_tolerance;
+  // A symmetric assembly gives mirror entries the same sums in the same order, so they are
+  // usually equal to the last bit: that is checked first, in a third of the work of the
+  // tolerance test (two loads per pair instead of four, no arithmetic), which runs only if
+  // some pair differs.
+  bool differ = false;
+  const std::size_t pair_count = pair_p_.size();
+  const int* __restrict pp = pair_p_.data();
+  const int* __restrict pq = pair_q_.data();
+  for (std::size_t k = 0; k < pair_count; ++k) differ |= s[pp[k]] != s[pq[k]];
   bool fail = false;
-  if (all_diagonals_) {
+  if (!differ) {
+    // Equal pairs pass whatever the tolerance (NaN pairs differ and are judged below).
+  } else if (all_diagonals_) {
     const std::size_t count = pairs_.size();
     const MirrorPair* __restrict pairs = pairs_.data();
     for (std::size_t k = 0; k < count; ++k) {
@@ -297,12 +239,7 @@ bool EffectiveSolver::pairs_within_tolerance() const {
       fail |= (a - b) * (a - b) > tol2 * scale2;
     }
   }
-  return !fail;
-}
-
-// The entries without a mirror, against zero.
-bool EffectiveSolver::unmirrored_within_tolerance() const {
-  const double* s = S_.valuePtr();
+  if (fail) return false;
   for (int p : unmirrored_) {
     if (s[p] != 0.0 && relative_asymmetry(s, p, -1) > options_.symmetry_tolerance) return false;
   }
@@ -378,9 +315,7 @@ bool EffectiveSolver::coefficients_drifted() const {
 }
 
 void EffectiveSolver::refactor() {
-  // S_ is already in the factor's storage when set_matrix loaded it.
-  const FactorStatus status = loaded_ ? factor_->factorize_loaded(S_) : factor_->factorize(S_);
-  loaded_ = false;
+  const FactorStatus status = factor_->factorize(S_);
   ++stats_.factorizations;
   if (!status.ok()) {
     factored_ = false;

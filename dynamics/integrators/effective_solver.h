@@ -131,13 +131,6 @@ class EffectiveSolver {
   void set_matrix(double c_m, const SparseMatrix& M, double c_c, const SparseMatrix& C, double c_k,
                   const SparseMatrix& K);
 
-  /// set_matrix(), and in the same pass over the matrices y -= C v + K u (C v left out when
-  /// v is null), for symmetric C and K: row j of each is read as its stored column j
-  /// (subtract_symmetric_products(), the same doubles). On a large mesh this saves a pass over
-  /// K (and C) through memory. y must be sized and alias neither u nor v.
-  void set_matrix_and_residual(double c_m, const SparseMatrix& M, double c_c, const SparseMatrix& C,
-                               double c_k, const SparseMatrix& K, const Eigen::VectorXd* v,
-                               const Eigen::VectorXd& u, Eigen::VectorXd& y);
   /// Solves S x = b for the S of the last set_matrix(); x must be pre-sized and not alias b.
   /// Throws FactorizationError if S cannot be factored.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x);
@@ -162,18 +155,10 @@ class EffectiveSolver {
   RefactorPolicy policy() const { return policy_; }
 
  private:
-  struct Residual {  // y -= C v + K u, formed block by block with S
-    Eigen::VectorXd* y;
-    const Eigen::VectorXd* v;  // null: no C v term
-    const Eigen::VectorXd* u;
-  };
-  void form(double c_m, const SparseMatrix& M, double c_c, const SparseMatrix& C, double c_k,
-            const SparseMatrix& K, const Residual* residual);
   void refactor();
   bool coefficients_drifted() const;
   bool pcg(const Eigen::VectorXd& b, Eigen::VectorXd& x);
-  bool pairs_within_tolerance() const;
-  bool unmirrored_within_tolerance() const;
+  bool symmetric() const;
   std::pair<int, int> row_col(int p) const;
   double relative_asymmetry(const double* values, int p, int q) const;
   [[noreturn]] void throw_asymmetry(double c_m, const SparseMatrix& M, double c_c,
@@ -195,16 +180,6 @@ class EffectiveSolver {
   std::vector<int> pair_p_, pair_q_;  // the same positions apart, for the exact-equality pass
   std::vector<int> unmirrored_;     // off-diagonal entries whose mirror is not in the pattern
   std::vector<int> diagonal_;       // value position of (j, j) for each column j, or -1
-  struct Block {  // columns [first_column, last_column), their value positions [first, last),
-                  // and the pairs [pair_first, pair_last) whose p is there
-    Eigen::Index first_column, last_column, first, last;
-    std::size_t pair_first, pair_last;
-  };
-  static constexpr Eigen::Index kBlockEntries = 4096;
-  std::vector<Block> blocks_;       // set_matrix's pass, in value order
-  bool streaming_ = false;  // the backend takes S block by block as set_matrix forms it
-  bool loaded_ = false;     // the factor's storage holds S_ (loaded, not yet factored)
-  bool mirrors_by_factor_ = false;  // and compares the triangles as it loads them
   double coefficients_[3] = {0.0, 0.0, 0.0};
   double factored_coefficients_[3] = {0.0, 0.0, 0.0};
   bool analyzed_ = false;

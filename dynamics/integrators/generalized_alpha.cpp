@@ -67,7 +67,6 @@ GeneralizedAlpha::GeneralizedAlpha(SecondOrderSystem& system, const AlphaCoeffic
   validate(c);
   if (nonlinear_ != nullptr) residuals_.assign(static_cast<std::size_t>(options_.newton.max_iterations) + 1, 0.0);
   const bool newmark = c.alpha_m == 0.0 && c.alpha_f == 0.0;
-  plain_ = newmark && nonlinear_ == nullptr;
   if (newmark) {
     // Hughes, The Finite Element Method (2000), Ch. 9 (Newmark stability): undamped critical Omega
     // = omega dt for 2 beta < gamma; damping only raises it, so the undamped value is a safe bound.
@@ -130,18 +129,10 @@ void GeneralizedAlpha::step(double& t, double dt) {
   const double c1 = (1.0 - af) / (1.0 - am);
   // Newmark's own members (alpha_m = alpha_f = 0) have b = a and w = 0: their passes over w
   // are skipped (the same values: the terms skipped are exact zeros).
-  const bool plain = plain_;
+  const bool plain = am == 0.0 && af == 0.0 && nonlinear_ == nullptr;
   if (plain) {
-    // One pass over u, v and a (the sums of the vector expressions, in their order).
-    double* __restrict u = u_.data();
-    double* __restrict v = v_.data();
-    const double* __restrict a = a_.data();
-    const double dt2 = dt * dt, cu = 0.5 - beta, cv = 1.0 - gamma;
-    const Eigen::Index n = u_.size();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      u[i] += dt * v[i] + dt2 * (cu * a[i]);
-      v[i] += dt * (cv * a[i]);
-    }
+    u_ += dt * v_ + (dt * dt) * ((0.5 - beta) * a_);
+    v_ += dt * ((1.0 - gamma) * a_);
   } else {
     w_ = (af * a_ - am * b_) / (1.0 - am);
     // Newmark (1959) predictors: everything but the c1 a_{n+1} part of b_{n+1}.
@@ -164,31 +155,22 @@ void GeneralizedAlpha::step(double& t, double dt) {
   rhs_ = system_.force();
   // An undamped system (has_damping() false) skips the zero values of C.
   const bool damped = system_.has_damping();
-  const SecondOrderSystem::ScaledMatrix M = system_.scaled_mass();
   if (symmetric_) {
-    // Rows as columns: one dot product per row instead of a chain of updates of each y_i, in
-    // the solver's pass over K (and C) that forms S.
-    solver_.set_matrix_and_residual(M.scale, *M.matrix, damped ? c_c : 0.0, system_.damping(), c_k,
-                                    system_.stiffness(), damped ? &v_ : nullptr, u_, rhs_);
+    // Rows as columns: one dot product per row instead of a chain of updates of each y_i.
+    if (damped) subtract_symmetric_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
+    else subtract_symmetric_product(system_.stiffness(), u_, rhs_);
+  } else if (damped) {
+    subtract_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
   } else {
-    if (damped) subtract_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
-    else subtract_product(system_.stiffness(), u_, rhs_);
-    solver_.set_matrix(M.scale, *M.matrix, damped ? c_c : 0.0, system_.damping(), c_k, system_.stiffness());
+    subtract_product(system_.stiffness(), u_, rhs_);
   }
+  const SecondOrderSystem::ScaledMatrix M = system_.scaled_mass();
+  solver_.set_matrix(M.scale, *M.matrix, damped ? c_c : 0.0, system_.damping(), c_k, system_.stiffness());
   solver_.solve(rhs_, x_);
-  // The corrector in one pass over u, v and the new acceleration x.
-  {
-    double* __restrict u = u_.data();
-    double* __restrict v = v_.data();
-    const double* __restrict x = x_.data();
-    const Eigen::Index n = u_.size();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      u[i] += c_k * x[i];
-      v[i] += c_c * x[i];
-    }
-  }
-  // Newmark's b is a itself (algorithmic_acceleration() hands a_ out): nothing to store.
-  if (!plain) b_ = c1 * x_ + w_;
+  u_ += c_k * x_;
+  v_ += c_c * x_;
+  if (plain) b_ = x_;
+  else b_ = c1 * x_ + w_;
   a_.swap(x_);
   t_ = t_new;
   t = t_;

@@ -76,7 +76,7 @@ class GeneralizedAlpha final : public Integrator {
   /// The coefficients in force.
   const AlphaCoefficients& coefficients() const { return c_; }
   /// The algorithmic acceleration b_n that Newmark's update uses (equals a() for Newmark).
-  const Eigen::VectorXd& algorithmic_acceleration() const { return plain_ ? a_ : b_; }
+  const Eigen::VectorXd& algorithmic_acceleration() const { return b_; }
   /// The relative residuals (NewtonOptions::tolerance's measure) of the last step's Newton
   /// iterates, the first at the initial guess a_n; empty for a linear system.
   std::span<const double> newton_residuals() const { return {residuals_.data(), residual_count_}; }
@@ -94,7 +94,6 @@ class GeneralizedAlpha final : public Integrator {
   EffectiveSolver solver_;
   StateDependentSystem* nonlinear_;  // the system, if its matrices depend on the state
   bool symmetric_ = true;  // the system declares M, C, K symmetric (read at initialize)
-  bool plain_ = false;     // Newmark's own member, linear: b = a and w = 0 (not formed)
   Eigen::VectorXd b_, w_, rhs_, x_;
 };
 

@@ -83,16 +83,6 @@ class BandedSolver final : public LinearSolver {
     return {info > 0 ? Eigen::Index(info - 1) : Eigen::Index(-1)};
   }
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { factor_.solve(b, x); }
-  bool loads_in_blocks() const override { return true; }
-  bool checks_mirrors() const override { return factor_.checks_mirrors(); }
-  void begin_load() override { factor_.begin_load(); }
-  bool load(const SparseMatrix& A, Eigen::Index first, Eigen::Index last) override {
-    return factor_.load(A.valuePtr(), static_cast<int>(first), static_cast<int>(last));
-  }
-  FactorStatus factorize_loaded(const SparseMatrix& A) override {
-    const int info = factor_.factorize_loaded(A);
-    return {info > 0 ? Eigen::Index(info - 1) : Eigen::Index(-1)};
-  }
 
  private:
   SolverBackend backend_;

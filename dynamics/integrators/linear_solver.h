@@ -93,21 +93,6 @@ class LinearSolver {
   /// every change beats preconditioned CG with an old factor (docs/integrators.md). False
   /// for CHOLMOD's supernodal factor only.
   virtual bool cheap_refactorization() const { return true; }
-  /// True if the backend can take A's values in blocks of columns as they are formed
-  /// (begin_load(), load(), factorize_loaded()), so that a large matrix is copied into the
-  /// factor's storage while it is still in cache instead of in a pass of its own. The loads
-  /// overwrite the factor held: the caller loads only a matrix it is going to factor.
-  virtual bool loads_in_blocks() const { return false; }
-  /// True if load() also compares the two triangles (exactly) as it copies one of them.
-  virtual bool checks_mirrors() const { return false; }
-  /// Starts a blocked load (backends with loads_in_blocks() only).
-  virtual void begin_load() {}
-  /// Takes A's values of columns [first, last), loaded in order from column 0. With
-  /// checks_mirrors(), returns false if an entry above the diagonal there differs from its
-  /// mirror; otherwise true.
-  virtual bool load(const SparseMatrix& /*A*/, Eigen::Index /*first*/, Eigen::Index /*last*/) { return true; }
-  /// Factors the values loaded since begin_load(), which are A's; as factorize() otherwise.
-  virtual FactorStatus factorize_loaded(const SparseMatrix& A) { return factorize(A); }
 
  protected:
   LinearSolver() = default;

@@ -92,59 +92,32 @@ void subtract_product(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::Ve
 
 namespace {
 
-// a . x over `count` consecutive values, count a compile-time constant: unrolled, no loop.
-template <int Count>
-inline double run_dot(const double* __restrict a, const double* __restrict x) {
-  double sum = 0.0;
-  for (int t = 0; t < Count; ++t) sum += a[t] * x[t];
-  return sum;
-}
-
 // Sum over column j of A of a_kj x_k: contiguous rows (every column of a chain's band) without
-// index loads. The lengths of a chain's columns (3 axial, 6 lateral, fewer at the ends) take
-// an unrolled sum each: a loop of a few trips costs more in its control than in its products.
-// The terms are summed in the same order either way.
+// index loads.
 inline double column_dot(const int* __restrict inner, const double* __restrict a, int begin, int end,
                          const double* __restrict xs) {
+  double sum = 0.0;
   const int first = inner[begin];
-  const int count = end - begin;
-  if (inner[end - 1] - first == count - 1) {
+  if (inner[end - 1] - first == end - 1 - begin) {
     const double* __restrict xx = xs + first;
     const double* __restrict aa = a + begin;
-    switch (count) {
-      case 1: return run_dot<1>(aa, xx);
-      case 2: return run_dot<2>(aa, xx);
-      case 3: return run_dot<3>(aa, xx);
-      case 4: return run_dot<4>(aa, xx);
-      case 5: return run_dot<5>(aa, xx);
-      case 6: return run_dot<6>(aa, xx);
-      case 7: return run_dot<7>(aa, xx);
-      default: {
-        double sum = 0.0;
-        for (int t = 0; t < count; ++t) sum += aa[t] * xx[t];
-        return sum;
-      }
-    }
+    for (int t = 0; t < end - begin; ++t) sum += aa[t] * xx[t];
+  } else {
+    for (int k = begin; k < end; ++k) sum += a[k] * xs[inner[k]];
   }
-  double sum = 0.0;
-  for (int k = begin; k < end; ++k) sum += a[k] * xs[inner[k]];
   return sum;
 }
 
 }  // namespace
 
 void subtract_symmetric_product(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
-  subtract_symmetric_product(A, x, y, 0, A.cols());
-}
-
-void subtract_symmetric_product(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y,
-                                Eigen::Index first, Eigen::Index last) {
   const int* __restrict outer = A.outerIndexPtr();
   const int* __restrict inner = A.innerIndexPtr();
   const double* __restrict a = A.valuePtr();
   const double* __restrict xs = x.data();
   double* __restrict ys = y.data();
-  for (int j = static_cast<int>(first); j < static_cast<int>(last); ++j) {
+  const int n = static_cast<int>(A.cols());
+  for (int j = 0; j < n; ++j) {
     const int begin = outer[j], end = outer[j + 1];
     if (begin != end) ys[j] -= column_dot(inner, a, begin, end, xs);
   }
@@ -152,12 +125,6 @@ void subtract_symmetric_product(const SparseMatrix& A, const Eigen::VectorXd& x,
 
 void subtract_symmetric_products(const SparseMatrix& A, const Eigen::VectorXd& x, const SparseMatrix& B,
                                  const Eigen::VectorXd& z, Eigen::VectorXd& y) {
-  subtract_symmetric_products(A, x, B, z, y, 0, A.cols());
-}
-
-void subtract_symmetric_products(const SparseMatrix& A, const Eigen::VectorXd& x, const SparseMatrix& B,
-                                 const Eigen::VectorXd& z, Eigen::VectorXd& y, Eigen::Index first,
-                                 Eigen::Index last) {
   const int* __restrict outer = A.outerIndexPtr();
   const int* __restrict inner = A.innerIndexPtr();
   const double* __restrict a = A.valuePtr();
@@ -165,7 +132,8 @@ void subtract_symmetric_products(const SparseMatrix& A, const Eigen::VectorXd& x
   const double* __restrict xs = x.data();
   const double* __restrict zs = z.data();
   double* __restrict ys = y.data();
-  for (int j = static_cast<int>(first); j < static_cast<int>(last); ++j) {
+  const int n = static_cast<int>(A.cols());
+  for (int j = 0; j < n; ++j) {
     const int begin = outer[j], end = outer[j + 1];
     if (begin != end) ys[j] -= column_dot(inner, a, begin, end, xs) + column_dot(inner, b, begin, end, zs);
   }

@@ -30,18 +30,9 @@ void subtract_product(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::Ve
 /// symmetric may use it.
 void subtract_symmetric_product(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y);
 
-/// The same for the rows [first, last) of y only.
-void subtract_symmetric_product(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y,
-                                Eigen::Index first, Eigen::Index last);
-
 /// y -= A x + B z for symmetric A and B, by rows as subtract_symmetric_product.
 void subtract_symmetric_products(const SparseMatrix& A, const Eigen::VectorXd& x, const SparseMatrix& B,
                                  const Eigen::VectorXd& z, Eigen::VectorXd& y);
-
-/// The same for the rows [first, last) of y only.
-void subtract_symmetric_products(const SparseMatrix& A, const Eigen::VectorXd& x, const SparseMatrix& B,
-                                 const Eigen::VectorXd& z, Eigen::VectorXd& y, Eigen::Index first,
-                                 Eigen::Index last);
 
 /// x' A x, without a work vector.
 double quadratic_form(const SparseMatrix& A, const Eigen::VectorXd& x);

@@ -1,7 +1,7 @@
 # Tests of vmbeam_integrators. Suite names start with "Integrators" (ctest -R Integrators).
 vmbeam_add_test(integrators_unit_tests LABEL unit
   SOURCES test_effective_solver.cpp test_symmetry_check.cpp test_central_difference.cpp
-          test_make_integrator.cpp test_linear_solver.cpp test_pattern_ops.cpp test_blocked_formation.cpp
+          test_make_integrator.cpp test_linear_solver.cpp test_pattern_ops.cpp
   LIBS vmbeam_integrators)
 
 vmbeam_add_test(integrators_verification_tests LABEL verification
