@@ -132,29 +132,13 @@ void KernelTables::beam_mass_sums(const double* m_q, std::size_t count, double* 
 void KernelTables::bar_mass_values(const double* m_q, double h, double* out) const {
   double s[3];
   packed_sums<3>(m_q, bar_packed_.data(), points(), s);
-  const double c = 0.5 * h;  // dx = (h/2) dxi
-  out[0] = c * s[0];
-  out[1] = out[2] = c * s[1];
-  out[3] = c * s[2];
+  bar_mass_block(s, h, out);
 }
 
 void KernelTables::beam_mass_values(const double* m_q, double h, double* out) const {
   double s[10];
   packed_sums<10>(m_q, beam_packed_.data(), points(), s);
-  // (h/2) D m D with D = diag(1, h/2, 1, h/2): entry (r, c) scaled by (h/2) d_r d_c.
-  const double c1 = 0.5 * h, c2 = c1 * c1, c3 = c2 * c1;
-  // Packed entries (0,0) (0,1) (1,1) (0,2) (1,2) (2,2) (0,3) (1,3) (2,3) (3,3), each written to
-  // (r, c) and (c, r) of the column-major 4 x 4.
-  out[0] = c1 * s[0];
-  out[1] = out[4] = c2 * s[1];
-  out[5] = c3 * s[2];
-  out[2] = out[8] = c1 * s[3];
-  out[6] = out[9] = c2 * s[4];
-  out[10] = c1 * s[5];
-  out[3] = out[12] = c2 * s[6];
-  out[7] = out[13] = c3 * s[7];
-  out[11] = out[14] = c2 * s[8];
-  out[15] = c3 * s[9];
+  beam_mass_block(s, h, out);
 }
 
 Mat2 KernelTables::bar_mass(const double* m_q, double h) const {

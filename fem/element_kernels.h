@@ -65,6 +65,30 @@ class KernelTables {
   /// ((0,0), (0,1), (1,1), (0,2), (1,2), (2,2), (0,3), (1,3), (2,3), (3,3)), before the
   /// factors (h/2) d_r d_c with d = (1, h/2, 1, h/2).
   void beam_mass_sums(const double* m_q, std::size_t count, double* s) const;
+  /// The bar's four values, column by column, from its three packed sums (bar_mass_sums) on
+  /// an element of length h: dx = (h/2) dxi.
+  static void bar_mass_block(const double* s, double h, double* out) {
+    const double c = 0.5 * h;
+    out[0] = c * s[0];
+    out[1] = out[2] = c * s[1];
+    out[3] = c * s[2];
+  }
+  /// The beam's sixteen values, column by column, from its ten packed sums (beam_mass_sums):
+  /// (h/2) D m D with D = diag(1, h/2, 1, h/2), entry (r, c) scaled by (h/2) d_r d_c, each
+  /// packed entry written to (r, c) and (c, r).
+  static void beam_mass_block(const double* s, double h, double* out) {
+    const double c1 = 0.5 * h, c2 = c1 * c1, c3 = c2 * c1;
+    out[0] = c1 * s[0];
+    out[1] = out[4] = c2 * s[1];
+    out[5] = c3 * s[2];
+    out[2] = out[8] = c1 * s[3];
+    out[6] = out[9] = c2 * s[4];
+    out[10] = c1 * s[5];
+    out[3] = out[12] = c2 * s[6];
+    out[7] = out[13] = c3 * s[7];
+    out[11] = out[14] = c2 * s[8];
+    out[15] = c3 * s[9];
+  }
 
  private:
   GaussRule rule_;

@@ -572,25 +572,10 @@ void StructuralMatrices::fill_mass_chained(double t, std::span<const double> m_q
           tables_.bar_mass_sums(m, count, s);
         }
         for (int k = e; k < last; ++k, s += K) {
-          // KernelTables::beam_mass_values' and bar_mass_values' scaling (dx = (h/2) dxi, the
-          // rotation dofs by h/2).
-          const double c1 = 0.5 * h_[k];
           if constexpr (N == 4) {
-            const double c2 = c1 * c1, c3 = c2 * c1;
-            block[0] = c1 * s[0];
-            block[1] = block[4] = c2 * s[1];
-            block[5] = c3 * s[2];
-            block[2] = block[8] = c1 * s[3];
-            block[6] = block[9] = c2 * s[4];
-            block[10] = c1 * s[5];
-            block[3] = block[12] = c2 * s[6];
-            block[7] = block[13] = c3 * s[7];
-            block[11] = block[14] = c2 * s[8];
-            block[15] = c3 * s[9];
+            KernelTables::beam_mass_block(s, h_[k], block);
           } else {
-            block[0] = c1 * s[0];
-            block[1] = block[2] = c1 * s[1];
-            block[3] = c1 * s[2];
+            KernelTables::bar_mass_block(s, h_[k], block);
           }
           write_block<N>(k, block, v);
         }

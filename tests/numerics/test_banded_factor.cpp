@@ -15,13 +15,17 @@ namespace {
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
 // A symmetric positive definite band, half-bandwidth kd, with a pattern that leaves some band
-// places empty (as the beam's theta rows do): A = B B^T + n I restricted to the band.
-SparseMatrix spd_band(int n, int kd, bool holes) {
+// places empty (as the beam's theta rows do): A = B B^T + n I restricted to the band. holes:
+// the odd columns stop one row short of the band (every column still one run of rows);
+// gaps: the odd columns skip their first sub-diagonal (a gap inside the column, where
+// L D L^T fills).
+SparseMatrix spd_band(int n, int kd, bool holes, bool gaps = false) {
   std::vector<Eigen::Triplet<double>> t;
   for (int j = 0; j < n; ++j) {
     t.emplace_back(j, j, 2.0 * kd + 2.0 + std::cos(j));
     for (int i = j + 1; i <= std::min(n - 1, j + kd); ++i) {
       if (holes && (j % 2 == 1) && i - j == kd) continue;
+      if (gaps && (j % 2 == 1) && i - j == 1) continue;
       const double v = std::sin(0.3 + i + 2.0 * j);
       t.emplace_back(i, j, v);
       t.emplace_back(j, i, v);
@@ -139,6 +143,34 @@ TEST(NumericsBandedFactor, GeneralBandLuAndKlu) {
   EXPECT_EQ(klu.pivoting_factorizations(), 1);
   klu.solve(b, x);
   EXPECT_LT((x - z).norm() / z.norm(), 1e-12);
+}
+
+// Three rounds of changed values on one analysed pattern, each factored into the band that
+// holds the last factor: the solution against the dense L L^T to 1e-14 relative, for
+// half-bandwidths 0 to 5, both kernels and the three kinds of pattern. With a gap inside a
+// column the second round read the first factor's fill as an entry of A (0.1 to 0.2 %
+// error) until such a band was cleared before each refill.
+TEST(NumericsBandedFactor, ARefilledBandFactorsTheNewValues) {
+  const int n = 61;
+  for (int kd = 0; kd <= 5; ++kd) {
+    for (int holes = 0; holes < 3; ++holes) {
+      if (holes == 2 && kd < 2) continue;  // a gap needs two sub-diagonals
+      for (auto kernel : {BandedFactor::Kernel::automatic, BandedFactor::Kernel::lapack}) {
+        SparseMatrix A = spd_band(n, kd, holes == 1, holes == 2);
+        BandedFactor f;
+        f.analyze(A, kd <= 1 ? BandedFactor::Kind::tridiagonal : BandedFactor::Kind::cholesky, kernel);
+        for (int round = 0; round < 3; ++round) {
+          for (int p = 0; p < A.nonZeros(); ++p) A.valuePtr()[p] *= 1.0 + 0.01 * round;
+          ASSERT_EQ(f.factorize(A), 0);
+          const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -2.0, 3.0);
+          Eigen::VectorXd x(n);
+          f.solve(b, x);
+          const Eigen::VectorXd z = Eigen::MatrixXd(A).llt().solve(b);
+          EXPECT_LT((x - z).norm() / z.norm(), 1e-14) << "kd " << kd << " holes " << holes << " round " << round;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
