@@ -319,6 +319,18 @@ void StructuralMatrices::stiffness_plus_geometric_per_element(std::span<const do
   }
 }
 
+void StructuralMatrices::add_point_share(Field field, double xi, double h, double dm, ElementMass& out) {
+  out.total += dm;
+  if (has_axial(field)) {
+    const Vec2 n = bar_shape(xi);
+    out.bar.noalias() += dm * n * n.transpose();
+  }
+  if (has_lateral(field)) {
+    const Vec4 n = beam_shape(xi, h);
+    out.beam.noalias() += dm * n * n.transpose();
+  }
+}
+
 template <class Density>
 void StructuralMatrices::element_mass(int e, double t, Density&& density, bool split, double* m_q,
                                       ElementMass& out) const {
@@ -349,16 +361,7 @@ void StructuralMatrices::element_mass(int e, double t, Density&& density, bool s
     for (int q = 0; q < nq; ++q) {
       const double x = a + 0.5 * (b - a) * (rule.points[q] + 1.0);
       const double xi = 2.0 * (x - x0) / h - 1.0;
-      const double dm = density(e, x) * rule.weights[q] * 0.5 * (b - a);
-      out.total += dm;
-      if (has_axial(field())) {
-        const Vec2 n = bar_shape(xi);
-        out.bar.noalias() += dm * n * n.transpose();
-      }
-      if (has_lateral(field())) {
-        const Vec4 n = beam_shape(xi, h);
-        out.beam.noalias() += dm * n * n.transpose();
-      }
+      add_point_share(field(), xi, h, density(e, x) * rule.weights[q] * 0.5 * (b - a), out);
     }
   });
 }
@@ -500,16 +503,7 @@ void StructuralMatrices::cut_element_mass(int e, double t, ElementMass& out) {
     grain.mass_at(xs, t, ms);
     for (int q = 0; q < nq; ++q) {
       const double xi = 2.0 * (xs[q] - x0) / h - 1.0;
-      const double dm = (m_case + ms[q]) * rule.weights[q] * 0.5 * (b - a);
-      out.total += dm;
-      if (has_axial(field())) {
-        const Vec2 n = bar_shape(xi);
-        out.bar.noalias() += dm * n * n.transpose();
-      }
-      if (has_lateral(field())) {
-        const Vec4 n = beam_shape(xi, h);
-        out.beam.noalias() += dm * n * n.transpose();
-      }
+      add_point_share(field(), xi, h, (m_case + ms[q]) * rule.weights[q] * 0.5 * (b - a), out);
     }
   });
   // (dm N) N^T rounds entry (a, b) and (b, a) differently; the upper triangle mirrored, so

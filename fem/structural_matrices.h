@@ -146,6 +146,9 @@ class StructuralMatrices {
     Mat4 beam;
     double total = 0.0;
   };
+  // One quadrature point's share dm = m w dx at reference coordinate xi of an element of
+  // length h: dm into the total, dm N N^T into the field's bar and beam parts.
+  static void add_point_share(Field field, double xi, double h, double dm, ElementMass& out);
   // The element matrices of density(e, x) at time t: from the shared Gauss tables where the
   // grain is smooth on the element (or split is false), else by the rule on each smooth
   // piece (Grain::next_breakpoint). m_q is scratch of quadrature_points() values.
