@@ -222,6 +222,34 @@ double time_refill(const fem::Body& body, double t0, double seconds) {
   return best;
 }
 
+// The grains timed beside the uniform one on the paper's flow: the tapered grain of
+// meshes/tapered.toml (two burnout times: quadrature, one breakpoint), the same taper burning
+// out at once (separable: the precomputed refill), a table grain and an end-burner
+// (quadrature, its front crossing elements as the steps run); the uniform grain first when
+// asked for.
+struct Kind {
+  const char* name;
+  const char* key;
+  std::shared_ptr<const fem::Grain> grain;
+};
+
+std::vector<Kind> grain_kinds(bool with_uniform) {
+  std::vector<Kind> kinds;
+  if (with_uniform) kinds.push_back({"uniform (paper)", "uniform", std::make_shared<fem::UniformGrain>(0.011, 0.004)});
+  kinds.push_back({"tapered (reference)", "tapered", std::make_shared<fem::TaperedGrain>(-50.0, 50.0, 0.014, 0.006, 2.5, 3.0)});
+  kinds.push_back({"tapered, one burnout", "tapered-one",
+                   std::make_shared<fem::TaperedGrain>(-50.0, 50.0, 0.014, 0.006, 2.75, 2.75)});
+  kinds.push_back({"table", "table",
+                   std::make_shared<fem::TableGrain>(std::vector<double>{-50.0, -12.5, 20.0, 50.0},
+                                                     std::vector<double>{0.0, 1.0, 3.0},
+                                                     std::vector<std::vector<double>>{{0.014, 0.012, 0.008, 0.006},
+                                                                                      {0.008, 0.007, 0.005, 0.004},
+                                                                                      {0.0, 0.0, 0.0, 0.0}},
+                                                     -50.0, 50.0)});
+  kinds.push_back({"end-burner", "end-burner", std::make_shared<fem::EndBurnerGrain>(-50.0, 50.0, 0.011, fem::BurnFace::aft, 50.0)});
+  return kinds;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -249,22 +277,11 @@ int main(int argc, char** argv) {
   if (refill_only) {
     std::printf("%9s  %-22s %10s\n", "elements", "grain", "refill us");
     for (int n : sizes) {
-      const std::shared_ptr<const fem::Grain> kinds[] = {
-          std::make_shared<fem::UniformGrain>(0.011, 0.004),
-          std::make_shared<fem::TaperedGrain>(-50.0, 50.0, 0.014, 0.006, 2.5, 3.0),
-          std::make_shared<fem::TaperedGrain>(-50.0, 50.0, 0.014, 0.006, 2.75, 2.75),
-          std::make_shared<fem::TableGrain>(std::vector<double>{-50.0, -12.5, 20.0, 50.0}, std::vector<double>{0.0, 1.0, 3.0},
-                                            std::vector<std::vector<double>>{{0.014, 0.012, 0.008, 0.006},
-                                                                             {0.008, 0.007, 0.005, 0.004},
-                                                                             {0.0, 0.0, 0.0, 0.0}},
-                                            -50.0, 50.0),
-          std::make_shared<fem::EndBurnerGrain>(-50.0, 50.0, 0.011, fem::BurnFace::aft, 50.0)};
-      const char* names[] = {"uniform (paper)", "tapered (reference)", "tapered, one burnout", "table", "end-burner"};
-      const char* keys[] = {"uniform", "tapered", "tapered-one", "table", "end-burner"};
-      for (std::size_t i = 0; i < std::size(kinds); ++i) {
-        if (i > 0 && !selected(keys[i])) continue;
-        const fem::Body b(fem::make_mesh({{kLength, n, 1.0}}), {{kE, kArea, kI, 0.001}}, {kinds[i]}, {});
-        std::printf("%9d  %-22s %10.3f\n", n, names[i], time_refill(b, 0.0, seconds));
+      const std::vector<Kind> kinds = grain_kinds(true);
+      for (std::size_t i = 0; i < kinds.size(); ++i) {
+        if (i > 0 && !selected(kinds[i].key)) continue;
+        const fem::Body b(fem::make_mesh({{kLength, n, 1.0}}), {{kE, kArea, kI, 0.001}}, {kinds[i].grain}, {});
+        std::printf("%9d  %-22s %10.3f\n", n, kinds[i].name, time_refill(b, 0.0, seconds));
       }
       if (!selected("port")) continue;
       const Port port(n);
@@ -282,27 +299,13 @@ int main(int argc, char** argv) {
     const Result u = time_steps(uniform, 0.0, seconds);
     std::printf("%9d  %-22s %10.2f %10.2f %10.2f %8s %10.2f %9s %7ld\n", n, "uniform (paper)", u.us_per_step,
                 u.us_axial, u.us_lateral, "1", u.cpu_us_per_step, "1", u.allocations);
-    // The other kinds on the paper's flow: the tapered grain of meshes/tapered.toml (two
-    // burnout times: quadrature, one breakpoint), the same taper burning out at once
-    // (separable: the precomputed refill), a table grain and an end-burner (quadrature, its
-    // front crossing elements as the steps run).
-    const std::shared_ptr<const fem::Grain> kinds[] = {
-        std::make_shared<fem::TaperedGrain>(-50.0, 50.0, 0.014, 0.006, 2.5, 3.0),
-        std::make_shared<fem::TaperedGrain>(-50.0, 50.0, 0.014, 0.006, 2.75, 2.75),
-        std::make_shared<fem::TableGrain>(std::vector<double>{-50.0, -12.5, 20.0, 50.0}, std::vector<double>{0.0, 1.0, 3.0},
-                                          std::vector<std::vector<double>>{{0.014, 0.012, 0.008, 0.006},
-                                                                           {0.008, 0.007, 0.005, 0.004},
-                                                                           {0.0, 0.0, 0.0, 0.0}},
-                                          -50.0, 50.0),
-        std::make_shared<fem::EndBurnerGrain>(-50.0, 50.0, 0.011, fem::BurnFace::aft, 50.0)};
-    const char* names[] = {"tapered (reference)", "tapered, one burnout", "table", "end-burner"};
-    const char* keys[] = {"tapered", "tapered-one", "table", "end-burner"};
-    for (std::size_t i = 0; i < std::size(kinds); ++i) {
-      if (!selected(keys[i])) continue;
-      Model m(fem::Body(fem::make_mesh({{kLength, n, 1.0}}), {{kE, kArea, kI, 0.001}}, {kinds[i]}, {}),
+    const std::vector<Kind> kinds = grain_kinds(false);  // on the paper's flow
+    for (const Kind& kind : kinds) {
+      if (!selected(kind.key)) continue;
+      Model m(fem::Body(fem::make_mesh({{kLength, n, 1.0}}), {{kE, kArea, kI, 0.001}}, {kind.grain}, {}),
               Uniform::flow());
       const Result p = time_steps(m, 0.0, seconds);
-      std::printf("%9d  %-22s %10.2f %10.2f %10.2f %8.3f %10.2f %9.3f %7ld\n", n, names[i], p.us_per_step,
+      std::printf("%9d  %-22s %10.2f %10.2f %10.2f %8.3f %10.2f %9.3f %7ld\n", n, kind.name, p.us_per_step,
                   p.us_axial, p.us_lateral, p.us_per_step / u.us_per_step, p.cpu_us_per_step,
                   p.cpu_us_per_step / u.cpu_us_per_step, p.allocations);
     }
