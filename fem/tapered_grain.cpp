@@ -8,6 +8,13 @@
 
 namespace vmbeam::fem {
 
+namespace {
+
+// m_prop at time t > 0 of a point with initial mass m0 and burnout time tb (docs/grains.md G2.2).
+double remaining(double m0, double tb, double t) { return t >= tb ? 0.0 : m0 * (1.0 - t / tb); }
+
+}  // namespace
+
 TaperedGrain::TaperedGrain(double x_aft, double x_fwd, double mass_aft, double mass_fwd,
                            double burnout_aft, double burnout_fwd)
     : x_aft_(x_aft), x_fwd_(x_fwd), m_aft_(mass_aft), m_fwd_(mass_fwd), t_aft_(burnout_aft),
@@ -33,8 +40,7 @@ double TaperedGrain::mass(double x, double t) const {
   const double s = fraction(x);
   const double m0 = m_aft_ + (m_fwd_ - m_aft_) * s;
   if (t <= 0.0) return m0;
-  const double tb = t_aft_ + (t_fwd_ - t_aft_) * s;
-  return t >= tb ? 0.0 : m0 * (1.0 - t / tb);
+  return remaining(m0, t_aft_ + (t_fwd_ - t_aft_) * s, t);
 }
 
 void TaperedGrain::mass_at(std::span<const double> x, double t, std::span<double> m) const {
@@ -47,8 +53,7 @@ void TaperedGrain::mass_at(std::span<const double> x, double t, std::span<double
       m[i] = m0;
       continue;
     }
-    const double tb = t_aft_ + (t_fwd_ - t_aft_) * s;
-    m[i] = t >= tb ? 0.0 : m0 * (1.0 - t / tb);
+    m[i] = remaining(m0, t_aft_ + (t_fwd_ - t_aft_) * s, t);
   }
 }
 
@@ -68,7 +73,7 @@ class TaperedPointSampler final : public GrainPointSampler {
       std::copy(m0, m0 + n, out);
       return;
     }
-    for (std::size_t i = 0; i < n; ++i) out[i] = t >= tb[i] ? 0.0 : m0[i] * (1.0 - t / tb[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = remaining(m0[i], tb[i], t);
   }
 
  private:
@@ -79,9 +84,8 @@ class TaperedPointSampler final : public GrainPointSampler {
 
 std::unique_ptr<GrainPointSampler> TaperedGrain::point_sampler(std::vector<double> x) const {
   std::vector<double> m0(x.size()), tb(x.size());
-  const double length = x_fwd_ - x_aft_;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    const double s = std::clamp((x[i] - x_aft_) / length, 0.0, 1.0);  // mass_at's fraction
+    const double s = fraction(x[i]);  // mass()'s fraction
     m0[i] = m_aft_ + (m_fwd_ - m_aft_) * s;
     tb[i] = t_aft_ + (t_fwd_ - t_aft_) * s;
   }
