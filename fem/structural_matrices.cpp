@@ -2,7 +2,11 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <stdexcept>
 
 #include "numerics/gauss_legendre.h"
@@ -122,18 +126,38 @@ void StructuralMatrices::precompute_fast_paths() {
   const Mesh& mesh = body_.mesh();
   const int nd = assembler_.element_dofs();
   const int nq = tables_.points();
-  // Unit-force geometric stiffness of each element, in the assembler's entry order.
+  // Unit-force geometric stiffness (and the elastic block) of each element, in the assembler's
+  // entry order, kept once per distinct (length, section): a uniform mesh has only a few distinct
+  // lengths (its node coordinates' round-off), so the one-pass K refill of a step reads a table
+  // set that stays in the first-level cache instead of element_count * nd^2 values from memory.
   if (has_lateral(field())) {
-    unit_geometric_.resize(static_cast<std::size_t>(mesh.element_count()) * nd * nd);
+    const int ne = mesh.element_count();
+    std::map<std::array<std::uint64_t, 3>, int> seen;
     const std::vector<double> ones(nq, 1.0);
-    for (int e = 0; e < mesh.element_count(); ++e) {
+    element_table_.resize(ne);
+    unit_geometric_.clear();
+    unit_elastic_.clear();
+    for (int e = 0; e < ne; ++e) {
+      const double h = mesh.element_length(e);
+      const Section& sec = body_.element_section(e);
+      const std::array<std::uint64_t, 3> key{std::bit_cast<std::uint64_t>(h),
+                                             std::bit_cast<std::uint64_t>(sec.EA()),
+                                             std::bit_cast<std::uint64_t>(sec.EI())};
+      const auto [at, fresh] = seen.emplace(key, static_cast<int>(seen.size()));
+      element_table_[e] = at->second;
+      if (!fresh) continue;
       // Symmetric to the last bit (the table's quadrature sums are not: their products are
       // rounded in another order), so that every K from these has exactly symmetric mirror
       // entries and passes the effective solver's exact-equality check at once.
-      const Mat6 g0 = field_matrix(field(), Mat2::Zero(), tables_.beam_geometric(ones.data(), mesh.element_length(e)));
+      const Mat6 g0 = field_matrix(field(), Mat2::Zero(), tables_.beam_geometric(ones.data(), h));
       const Mat6 g = 0.5 * (g0 + g0.transpose());
+      const Mat6 k0 = field_matrix(field(), bar_stiffness(sec.EA(), h), beam_stiffness(sec.EI(), h));
+      const Mat6 k = 0.5 * (k0 + k0.transpose());
       for (int b = 0; b < nd; ++b)
-        for (int a = 0; a < nd; ++a) unit_geometric_[(static_cast<std::size_t>(e) * nd + b) * nd + a] = g(a, b);
+        for (int a = 0; a < nd; ++a) {
+          unit_geometric_.push_back(g(a, b));
+          unit_elastic_.push_back(k(a, b));
+        }
     }
   }
   if (field() != Field::frame && assembler_.contiguous_columns()) {
@@ -277,11 +301,11 @@ void StructuralMatrices::add_geometric_per_element(std::span<const double> P_e, 
   if (field() == Field::lateral && assembler_.contiguous_columns()) {
     // The 4 x 4 blocks by their column starts: four runs of four values per element.
     for (std::size_t e = 0; e < P_e.size(); ++e)
-      assembler_.add_scaled_block<4>(static_cast<int>(e), g + e * 16, P_e[e], KG);
+      assembler_.add_scaled_block<4>(static_cast<int>(e), g + element_table_[e] * 16, P_e[e], KG);
     return;
   }
   for (std::size_t e = 0; e < P_e.size(); ++e)
-    assembler_.add_scaled(static_cast<int>(e), g + e * nd2, P_e[e], KG);
+    assembler_.add_scaled(static_cast<int>(e), g + element_table_[e] * nd2, P_e[e], KG);
 }
 
 void StructuralMatrices::stiffness_plus_geometric_per_element(std::span<const double> P_e, SparseMatrix& K) const {
@@ -292,28 +316,35 @@ void StructuralMatrices::stiffness_plus_geometric_per_element(std::span<const do
     add_geometric_per_element(P_e, K);
     return;
   }
+  // Each value is the sum over the elements that touch it, in element order, of
+  // k_e + P_e g_e (the element's elastic and unit geometric tables): mirror entries take the
+  // same sums in the same order from exactly symmetric tables, so K mirrors exactly.
   using Run2 = Eigen::Vector2d;
   using Run4 = Eigen::Vector4d;
-  const double* k0 = K_.valuePtr();
   double* v = K.valuePtr();
-  const double* g = unit_geometric_.data();
   const unsigned char* prefix = written_prefix_.data();
-  for (std::size_t e = 0; e < P_e.size(); ++e, g += 16, prefix += 4) {
+  for (std::size_t e = 0; e < P_e.size(); ++e, prefix += 4) {
     const int* start = assembler_.column_starts(static_cast<int>(e));
+    const std::size_t table = static_cast<std::size_t>(element_table_[e]) * 16;
+    const double* g = unit_geometric_.data() + table;
+    const double* k = unit_elastic_.data() + table;
     const double s = P_e[e];
     for (int b = 0; b < 4; ++b) {
       double* run = v + start[b];
-      const double* elastic = k0 + start[b];
+      const double* kb = k + 4 * b;
       const double* gb = g + 4 * b;
       if (prefix[b] == 0) {
         Eigen::Map<Run4> out(run);
-        out = Eigen::Map<const Run4>(elastic) + s * Eigen::Map<const Run4>(gb);
+        out = Eigen::Map<const Run4>(kb) + s * Eigen::Map<const Run4>(gb);
       } else if (prefix[b] == 2) {  // a chain: the node shared with the element before
         Eigen::Map<Run2> shared(run), fresh(run + 2);
-        shared += s * Eigen::Map<const Run2>(gb);
-        fresh = Eigen::Map<const Run2>(elastic + 2) + s * Eigen::Map<const Run2>(gb + 2);
+        shared += Eigen::Map<const Run2>(kb) + s * Eigen::Map<const Run2>(gb);
+        fresh = Eigen::Map<const Run2>(kb + 2) + s * Eigen::Map<const Run2>(gb + 2);
       } else {
-        for (int a = 0; a < 4; ++a) run[a] = (a < prefix[b] ? run[a] : elastic[a]) + s * gb[a];
+        for (int a = 0; a < 4; ++a) {
+          const double term = kb[a] + s * gb[a];
+          run[a] = a < prefix[b] ? run[a] + term : term;
+        }
       }
     }
   }

@@ -114,10 +114,11 @@ class StructuralMatrices {
   void fill_geometric_per_element(std::span<const double> P_e, SparseMatrix& KG) const;
   /// Adds that K_G to A's values (A holds, e.g., the elastic K already): one pass, no clear.
   void add_geometric_per_element(std::span<const double> P_e, SparseMatrix& A) const;
-  /// K = stiffness() + K_G(P_e) written in one pass over the element blocks (each value
-  /// taken from the elastic K where an element first touches it, added to afterwards), so
-  /// the elastic values are not copied first; the same doubles as the copy followed by
-  /// add_geometric_per_element.
+  /// K = stiffness() + K_G(P_e) written in one pass over the element blocks, each value the
+  /// sum of k_e + P_e g_e over the elements touching it (written by the first, added to by the
+  /// others), from the tables of each distinct element: neither the elastic K nor per-element
+  /// tables are read. Equal to the copy followed by add_geometric_per_element to round-off
+  /// (the sums are associated per element), and mirrors exactly.
   void stiffness_plus_geometric_per_element(std::span<const double> P_e, SparseMatrix& K) const;
   /// Per-element largest eigenvalues at time t: of (K_e, M_e) and of (K_G1,e, M_e) with the
   /// unit-tension geometric stiffness. The largest element eigenvalue bounds the assembled
@@ -213,7 +214,11 @@ class StructuralMatrices {
   std::vector<double> mass_constant_;  // M_0's values, pattern order
   std::vector<MassTerm> mass_terms_;
   std::vector<double> mass_coef_, rate_coef_;
-  std::vector<double> unit_geometric_;  // element_count * element_dofs^2, pattern order
+  // The unit-force geometric and the elastic element matrices (element_dofs^2 values each, column
+  // by column) of each distinct (length, section), and which of them each element has.
+  std::vector<double> unit_geometric_;
+  std::vector<double> unit_elastic_;
+  std::vector<int> element_table_;
   // Per element and column of a single field's column runs, how many leading values of the
   // run an earlier element has written (the rest are first touched here); empty when the
   // runs do not cover the pattern that way. Used by the one-pass K = K_EI + K_G (lateral)

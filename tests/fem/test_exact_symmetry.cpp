@@ -26,7 +26,8 @@ int unequal_mirror_pairs(const SparseMatrix& A) {
 }
 
 // The paper's body at 37 elements of graded length: M(t), K_EI, K_G(P_e) alone and K_EI + K_G(P_e)
-// for an axial force that differs from element to element.
+// (added to K_EI, and in the lateral one-pass refill) for an axial force that differs from element
+// to element.
 TEST(FemExactSymmetry, MassStiffnessAndGeometricStiffnessMirrorExactly) {
   Section s;
   s.E = 30e6;
@@ -47,6 +48,11 @@ TEST(FemExactSymmetry, MassStiffnessAndGeometricStiffnessMirrorExactly) {
     EXPECT_EQ(unequal_mirror_pairs(M), 0);
     EXPECT_EQ(unequal_mirror_pairs(sm.stiffness()), 0);
     EXPECT_EQ(unequal_mirror_pairs(K), 0);
+    if (field == Field::lateral) {
+      SparseMatrix one_pass = sm.assembler().zero_matrix();
+      sm.stiffness_plus_geometric_per_element(P, one_pass);
+      EXPECT_EQ(unequal_mirror_pairs(one_pass), 0);
+    }
   }
 }
 

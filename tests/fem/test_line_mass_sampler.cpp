@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -260,9 +261,12 @@ TEST(AssemblerBlocks, GeometricStiffnessPerElementAgainstGaussPoints) {
   EXPECT_LT(relative_difference(A, B), 1e-14);
 }
 
-// K = K_EI + K_G in one pass against the copy of K_EI followed by the block add, on a mesh
-// of two segments with different element lengths: the same doubles (the same additions in
-// the same order).
+// K = K_EI + K_G in one pass (from the tables of each distinct element) against the copy of
+// K_EI followed by the block add, on meshes of two segments: with different element lengths
+// (every element its own table), and with the same lengths but different sections (the tables
+// must tell the sections apart). The sums are associated per element in the one pass, so the
+// values agree to round-off: a few units of the last place of the entry's scale
+// sqrt(|K_ii K_jj|) + sqrt(|G_ii G_jj|) (an element matrix entry is bounded by its diagonals').
 TEST(AssemblerBlocks, OnePassStiffnessIsCopyPlusGeometric) {
   fem::Section a, b;
   a.E = b.E = 30.0e6;
@@ -270,15 +274,35 @@ TEST(AssemblerBlocks, OnePassStiffnessIsCopyPlusGeometric) {
   b.area = 5.1;
   a.I = 92.79;
   b.I = 61.0;
-  const fem::Body body2(fem::make_mesh({{40.0, 13, 1.0}, {60.0, 29, 1.3}}), {a, b},
-                        {kinds()[0].grain, kinds()[0].grain}, {});
-  fem::StructuralMatrices sm(body2, fem::Field::lateral, fem::MassScheme::consistent, 5);
-  std::vector<double> P_e(static_cast<std::size_t>(body2.mesh().element_count()));
-  for (std::size_t e = 0; e < P_e.size(); ++e) P_e[e] = 6.0e4 * std::sin(0.3 * static_cast<double>(e)) + 2.0e3;
-  fem::SparseMatrix one = sm.assembler().zero_matrix(), two = one;
-  for (Eigen::Index i = 0; i < one.nonZeros(); ++i) one.valuePtr()[i] = 1e300;  // every value must be written
-  sm.stiffness_plus_geometric_per_element(P_e, one);
-  std::copy(sm.stiffness().valuePtr(), sm.stiffness().valuePtr() + sm.stiffness().nonZeros(), two.valuePtr());
-  sm.add_geometric_per_element(P_e, two);
-  for (Eigen::Index i = 0; i < one.nonZeros(); ++i) ASSERT_EQ(one.valuePtr()[i], two.valuePtr()[i]) << "value " << i;
+  fem::Section c = a;  // the same EA as a, another EI
+  c.I = 61.0;
+  struct Case {
+    std::vector<fem::SegmentDivision> segments;
+    fem::Section second;
+  };
+  for (const Case& k : {Case{{{40.0, 13, 1.0}, {60.0, 29, 1.3}}, b}, Case{{{50.0, 20, 1.0}, {50.0, 20, 1.0}}, c}}) {
+    const fem::Body body2(fem::make_mesh(k.segments), {a, k.second}, {kinds()[0].grain, kinds()[0].grain}, {});
+    fem::StructuralMatrices sm(body2, fem::Field::lateral, fem::MassScheme::consistent, 5);
+    std::vector<double> P_e(static_cast<std::size_t>(body2.mesh().element_count()));
+    for (std::size_t e = 0; e < P_e.size(); ++e) P_e[e] = 6.0e4 * std::sin(0.3 * static_cast<double>(e)) + 2.0e3;
+    fem::SparseMatrix one = sm.assembler().zero_matrix(), two = one, G = one;
+    for (Eigen::Index i = 0; i < one.nonZeros(); ++i) one.valuePtr()[i] = 1e300;  // every value must be written
+    sm.stiffness_plus_geometric_per_element(P_e, one);
+    std::copy(sm.stiffness().valuePtr(), sm.stiffness().valuePtr() + sm.stiffness().nonZeros(), two.valuePtr());
+    sm.add_geometric_per_element(P_e, two);
+    sm.fill_geometric_per_element(P_e, G);
+    const fem::SparseMatrix& K0 = sm.stiffness();
+    int compared = 0;
+    for (int j = 0; j < one.outerSize(); ++j) {
+      for (fem::SparseMatrix::InnerIterator it(one, j); it; ++it) {
+        const Eigen::Index i = it.row();
+        const double scale = std::sqrt(std::abs(K0.coeff(i, i) * K0.coeff(j, j))) +
+                             std::sqrt(std::abs(G.coeff(i, i) * G.coeff(j, j)));
+        ASSERT_LE(std::abs(it.value() - two.coeff(i, j)), 8.0 * std::numeric_limits<double>::epsilon() * scale)
+            << "K(" << i << ", " << j << ") = " << it.value() << " against " << two.coeff(i, j);
+        ++compared;
+      }
+    }
+    EXPECT_EQ(compared, one.nonZeros());
+  }
 }
