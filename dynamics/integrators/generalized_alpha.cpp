@@ -67,6 +67,7 @@ GeneralizedAlpha::GeneralizedAlpha(SecondOrderSystem& system, const AlphaCoeffic
   validate(c);
   if (nonlinear_ != nullptr) residuals_.assign(static_cast<std::size_t>(options_.newton.max_iterations) + 1, 0.0);
   const bool newmark = c.alpha_m == 0.0 && c.alpha_f == 0.0;
+  plain_ = newmark && nonlinear_ == nullptr;
   if (newmark) {
     // Hughes, The Finite Element Method (2000), Ch. 9 (Newmark stability): undamped critical Omega
     // = omega dt for 2 beta < gamma; damping only raises it, so the undamped value is a safe bound.
@@ -99,6 +100,7 @@ void GeneralizedAlpha::initialize(double t0, const Eigen::VectorXd& u0, const Ei
   x_.setZero(n);
   const SparseMatrix& M = system_.mass();
   symmetric_ = system_.symmetric();
+  columns_ = ContiguousColumns(M);
   solver_.analyze(M, symmetric_);
   // M_0 a_0 = f_0 - C_0 v_0 - K_0 u_0 (f_0 - g(u_0, v_0) for a state-dependent system): M is
   // positive definite even for a free-free body.
@@ -128,11 +130,20 @@ void GeneralizedAlpha::step(double& t, double dt) {
   // b_{n+1} = c1 a_{n+1} + w with w = (alpha_f a_n - alpha_m b_n)/(1 - alpha_m).
   const double c1 = (1.0 - af) / (1.0 - am);
   // Newmark's own members (alpha_m = alpha_f = 0) have b = a and w = 0: their passes over w
-  // are skipped (the same values: the terms skipped are exact zeros).
-  const bool plain = am == 0.0 && af == 0.0 && nonlinear_ == nullptr;
+  // are skipped (the same values: the terms skipped are exact zeros), and both predictors
+  // are taken in one pass over u, v and a (the same expressions, so the same doubles: at
+  // 1e5 elements the vectors no longer stay in cache, and each pass is a trip to memory).
+  const bool plain = plain_;
+  const Eigen::Index n = u_.size();
   if (plain) {
-    u_ += dt * v_ + (dt * dt) * ((0.5 - beta) * a_);
-    v_ += dt * ((1.0 - gamma) * a_);
+    double* __restrict u = u_.data();
+    double* __restrict v = v_.data();
+    const double* __restrict a = a_.data();
+    const double du = dt * dt, hu = 0.5 - beta, hv = 1.0 - gamma;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      u[i] += dt * v[i] + du * (hu * a[i]);
+      v[i] += dt * (hv * a[i]);
+    }
   } else {
     w_ = (af * a_ - am * b_) / (1.0 - am);
     // Newmark (1959) predictors: everything but the c1 a_{n+1} part of b_{n+1}.
@@ -158,7 +169,7 @@ void GeneralizedAlpha::step(double& t, double dt) {
   if (symmetric_) {
     // Rows as columns: one dot product per row instead of a chain of updates of each y_i.
     if (damped) subtract_symmetric_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
-    else subtract_symmetric_product(system_.stiffness(), u_, rhs_);
+    else subtract_symmetric_product(columns_, system_.stiffness(), u_, rhs_);
   } else if (damped) {
     subtract_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
   } else {
@@ -167,10 +178,20 @@ void GeneralizedAlpha::step(double& t, double dt) {
   const SecondOrderSystem::ScaledMatrix M = system_.scaled_mass();
   solver_.set_matrix(M.scale, *M.matrix, damped ? c_c : 0.0, system_.damping(), c_k, system_.stiffness());
   solver_.solve(rhs_, x_);
-  u_ += c_k * x_;
-  v_ += c_c * x_;
-  if (plain) b_ = x_;
-  else b_ = c1 * x_ + w_;
+  if (plain) {
+    // Both correctors in one pass; b = a needs no copy (algorithmic_acceleration() gives a).
+    double* __restrict u = u_.data();
+    double* __restrict v = v_.data();
+    const double* __restrict x = x_.data();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      u[i] += c_k * x[i];
+      v[i] += c_c * x[i];
+    }
+  } else {
+    u_ += c_k * x_;
+    v_ += c_c * x_;
+    b_ = c1 * x_ + w_;
+  }
   a_.swap(x_);
   t_ = t_new;
   t = t_;

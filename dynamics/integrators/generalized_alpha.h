@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dynamics/integrators/effective_solver.h"
+#include "dynamics/integrators/pattern_ops.h"
 #include "dynamics/integrators/integrator.h"
 
 namespace vmbeam::dyn {
@@ -76,7 +77,7 @@ class GeneralizedAlpha final : public Integrator {
   /// The coefficients in force.
   const AlphaCoefficients& coefficients() const { return c_; }
   /// The algorithmic acceleration b_n that Newmark's update uses (equals a() for Newmark).
-  const Eigen::VectorXd& algorithmic_acceleration() const { return b_; }
+  const Eigen::VectorXd& algorithmic_acceleration() const { return plain_ ? a_ : b_; }
   /// The relative residuals (NewtonOptions::tolerance's measure) of the last step's Newton
   /// iterates, the first at the initial guess a_n; empty for a linear system.
   std::span<const double> newton_residuals() const { return {residuals_.data(), residual_count_}; }
@@ -94,6 +95,9 @@ class GeneralizedAlpha final : public Integrator {
   EffectiveSolver solver_;
   StateDependentSystem* nonlinear_;  // the system, if its matrices depend on the state
   bool symmetric_ = true;  // the system declares M, C, K symmetric (read at initialize)
+  // Newmark's own members on a linear system: b = a and w = 0, so b_ and w_ are not kept.
+  bool plain_ = false;
+  ContiguousColumns columns_;  // the shared pattern's column runs (read at initialize)
   Eigen::VectorXd b_, w_, rhs_, x_;
 };
 

@@ -123,6 +123,43 @@ void subtract_symmetric_product(const SparseMatrix& A, const Eigen::VectorXd& x,
   }
 }
 
+ContiguousColumns::ContiguousColumns(const SparseMatrix& A) {
+  if (!A.isCompressed()) return;
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const int n = static_cast<int>(A.cols());
+  first_.resize(static_cast<std::size_t>(n));
+  contiguous_ = true;
+  for (int j = 0; j < n; ++j) {
+    const int begin = outer[j], end = outer[j + 1];
+    first_[j] = begin == end ? j : inner[begin];
+    for (int k = begin + 1; k < end; ++k) contiguous_ = contiguous_ && inner[k] == inner[k - 1] + 1;
+  }
+}
+
+void subtract_symmetric_product(const ContiguousColumns& columns, const SparseMatrix& A,
+                                const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+  if (!columns.contiguous() || columns.first_rows().size() != static_cast<std::size_t>(A.cols())) {
+    subtract_symmetric_product(A, x, y);
+    return;
+  }
+  const int* __restrict outer = A.outerIndexPtr();
+  const int* __restrict first = columns.first_rows().data();
+  const double* __restrict a = A.valuePtr();
+  const double* __restrict xs = x.data();
+  double* __restrict ys = y.data();
+  const int n = static_cast<int>(A.cols());
+  for (int j = 0; j < n; ++j) {
+    const int begin = outer[j], count = outer[j + 1] - begin;
+    if (count == 0) continue;
+    const double* __restrict xx = xs + first[j];
+    const double* __restrict aa = a + begin;
+    double sum = 0.0;
+    for (int t = 0; t < count; ++t) sum += aa[t] * xx[t];
+    ys[j] -= sum;
+  }
+}
+
 void subtract_symmetric_products(const SparseMatrix& A, const Eigen::VectorXd& x, const SparseMatrix& B,
                                  const Eigen::VectorXd& z, Eigen::VectorXd& y) {
   const int* __restrict outer = A.outerIndexPtr();

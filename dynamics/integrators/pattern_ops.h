@@ -1,6 +1,8 @@
 // Allocation-free operations on the value arrays of sparse matrices that share one pattern.
 #pragma once
 
+#include <vector>
+
 #include "dynamics/integrators/second_order_system.h"
 
 namespace vmbeam::dyn {
@@ -29,6 +31,32 @@ void subtract_product(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::Ve
 /// are symmetric; for a non-symmetric A it is A^T x, so only a system that declares itself
 /// symmetric may use it.
 void subtract_symmetric_product(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y);
+
+/// Where each column's stored rows start, when every column's rows are one contiguous run (the
+/// columns of a chain's band): a product by rows then reads one index per column instead of
+/// one per value, which at 1e5 elements (values and indices out of cache) is a sixth of its
+/// memory traffic.
+class ContiguousColumns {
+ public:
+  ContiguousColumns() = default;
+  /// Records the first row of each column of A's (compressed) pattern; contiguous() is false
+  /// unless every column's rows run without gaps.
+  explicit ContiguousColumns(const SparseMatrix& A);
+  /// True if every column's rows are one run, so first_rows() describes the pattern.
+  bool contiguous() const { return contiguous_; }
+  /// The first stored row of each column (a column with no entries has its own index).
+  const std::vector<int>& first_rows() const { return first_; }
+
+ private:
+  std::vector<int> first_;
+  bool contiguous_ = false;
+};
+
+/// subtract_symmetric_product for a pattern whose columns are contiguous runs (columns from
+/// ContiguousColumns of A or of a matrix on its pattern): the same sums in the same order, so
+/// the same doubles.
+void subtract_symmetric_product(const ContiguousColumns& columns, const SparseMatrix& A,
+                                const Eigen::VectorXd& x, Eigen::VectorXd& y);
 
 /// y -= A x + B z for symmetric A and B, by rows as subtract_symmetric_product.
 void subtract_symmetric_products(const SparseMatrix& A, const Eigen::VectorXd& x, const SparseMatrix& B,

@@ -58,6 +58,38 @@ TEST(IntegratorsPatternOps, SymmetricRowFormAgreesWithColumnForm) {
   EXPECT_LT((rows2 - dense2).cwiseAbs().maxCoeff(), 1e-15 * scale);
 }
 
+// The row form from recorded column runs: on a band whose columns are runs of rows, the same
+// doubles as the row form that reads every row index; with a far entry (column 0 not a run)
+// or a gap inside a column, the runs are not recorded and the product falls back to the row
+// form, still right.
+TEST(IntegratorsPatternOps, RowFormFromColumnRunsIsTheRowForm) {
+  const int n = 40;
+  const SparseMatrix with_far = band(n, 3, true);
+  SparseMatrix runs = with_far;
+  runs.prune([](Eigen::Index i, Eigen::Index j, double) { return std::abs(i - j) <= 3; });
+  runs.makeCompressed();
+  SparseMatrix gap = runs;  // a stored place inside column 5's run removed
+  gap.prune([](Eigen::Index i, Eigen::Index j, double) { return !((i == 6 && j == 5) || (i == 5 && j == 6)); });
+  gap.makeCompressed();
+  const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0).array().sin();
+  const Eigen::VectorXd y0 = Eigen::VectorXd::Constant(n, 0.3);
+  struct Case {
+    const SparseMatrix* A;
+    bool contiguous;
+  };
+  for (const Case& c : {Case{&runs, true}, Case{&with_far, false}, Case{&gap, false}}) {
+    const ContiguousColumns columns(*c.A);
+    EXPECT_EQ(columns.contiguous(), c.contiguous);
+    Eigen::VectorXd planned = y0, rows = y0;
+    subtract_symmetric_product(columns, *c.A, x, planned);
+    subtract_symmetric_product(*c.A, x, rows);
+    for (int i = 0; i < n; ++i) ASSERT_EQ(planned[i], rows[i]) << i;
+    const Eigen::VectorXd dense = y0 - Eigen::MatrixXd(*c.A) * x;
+    const double scale = (Eigen::MatrixXd(*c.A).cwiseAbs() * x.cwiseAbs()).maxCoeff();
+    EXPECT_LT((planned - dense).cwiseAbs().maxCoeff(), 1e-15 * scale);
+  }
+}
+
 // A non-symmetric A: the row form is A^T x, as documented (which is why only a system that
 // declares itself symmetric may use it).
 TEST(IntegratorsPatternOps, RowFormOfANonSymmetricMatrixIsTheTransposeProduct) {
