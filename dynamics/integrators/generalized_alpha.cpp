@@ -163,17 +163,17 @@ void GeneralizedAlpha::step(double& t, double dt) {
   }
   system_.update(t_new);
   // M a + C (v* + c_c a) + K (u* + c_k a) = f at t_{n+1}.
-  rhs_ = system_.force();
   // An undamped system (has_damping() false) skips the zero values of C.
   const bool damped = system_.has_damping();
-  if (symmetric_) {
-    // Rows as columns: one dot product per row instead of a chain of updates of each y_i.
-    if (damped) subtract_symmetric_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
-    else subtract_symmetric_product(columns_, system_.stiffness(), u_, rhs_);
-  } else if (damped) {
-    subtract_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
+  if (symmetric_ && !damped) {
+    // Rows as columns: one dot product per row instead of a chain of updates of each y_i,
+    // with f read in the same pass.
+    symmetric_residual(columns_, system_.force(), system_.stiffness(), u_, rhs_);
   } else {
-    subtract_product(system_.stiffness(), u_, rhs_);
+    rhs_ = system_.force();
+    if (symmetric_) subtract_symmetric_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
+    else if (damped) subtract_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
+    else subtract_product(system_.stiffness(), u_, rhs_);
   }
   const SecondOrderSystem::ScaledMatrix M = system_.scaled_mass();
   solver_.set_matrix(M.scale, *M.matrix, damped ? c_c : 0.0, system_.damping(), c_k, system_.stiffness());

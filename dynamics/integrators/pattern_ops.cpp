@@ -137,9 +137,10 @@ ContiguousColumns::ContiguousColumns(const SparseMatrix& A) {
   }
 }
 
-void subtract_symmetric_product(const ContiguousColumns& columns, const SparseMatrix& A,
-                                const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+void symmetric_residual(const ContiguousColumns& columns, const Eigen::VectorXd& f, const SparseMatrix& A,
+                        const Eigen::VectorXd& x, Eigen::VectorXd& y) {
   if (!columns.contiguous() || columns.first_rows().size() != static_cast<std::size_t>(A.cols())) {
+    y = f;
     subtract_symmetric_product(A, x, y);
     return;
   }
@@ -147,16 +148,17 @@ void subtract_symmetric_product(const ContiguousColumns& columns, const SparseMa
   const int* __restrict first = columns.first_rows().data();
   const double* __restrict a = A.valuePtr();
   const double* __restrict xs = x.data();
+  const double* __restrict fs = f.data();
   double* __restrict ys = y.data();
   const int n = static_cast<int>(A.cols());
   for (int j = 0; j < n; ++j) {
     const int begin = outer[j], count = outer[j + 1] - begin;
-    if (count == 0) continue;
     const double* __restrict xx = xs + first[j];
     const double* __restrict aa = a + begin;
     double sum = 0.0;
     for (int t = 0; t < count; ++t) sum += aa[t] * xx[t];
-    ys[j] -= sum;
+    // An empty column leaves f_j as it is (subtract_symmetric_product skips it).
+    ys[j] = count == 0 ? fs[j] : fs[j] - sum;
   }
 }
 

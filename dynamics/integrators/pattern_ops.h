@@ -52,11 +52,11 @@ class ContiguousColumns {
   bool contiguous_ = false;
 };
 
-/// subtract_symmetric_product for a pattern whose columns are contiguous runs (columns from
-/// ContiguousColumns of A or of a matrix on its pattern): the same sums in the same order, so
-/// the same doubles.
-void subtract_symmetric_product(const ContiguousColumns& columns, const SparseMatrix& A,
-                                const Eigen::VectorXd& x, Eigen::VectorXd& y);
+/// y = f - A x for a symmetric A whose pattern's column runs are `columns` (ContiguousColumns of
+/// A or of a matrix on its pattern), by rows as subtract_symmetric_product: y = f followed by
+/// subtract_symmetric_product(A, x, y) in one pass, the same doubles. y aliases neither f nor x.
+void symmetric_residual(const ContiguousColumns& columns, const Eigen::VectorXd& f, const SparseMatrix& A,
+                        const Eigen::VectorXd& x, Eigen::VectorXd& y);
 
 /// y -= A x + B z for symmetric A and B, by rows as subtract_symmetric_product.
 void subtract_symmetric_products(const SparseMatrix& A, const Eigen::VectorXd& x, const SparseMatrix& B,

@@ -58,11 +58,11 @@ TEST(IntegratorsPatternOps, SymmetricRowFormAgreesWithColumnForm) {
   EXPECT_LT((rows2 - dense2).cwiseAbs().maxCoeff(), 1e-15 * scale);
 }
 
-// The row form from recorded column runs: on a band whose columns are runs of rows, the same
-// doubles as the row form that reads every row index; with a far entry (column 0 not a run)
+// The residual f - A x by rows from recorded column runs: on a band whose columns are runs of
+// rows, the same doubles as f less the row form that reads every row index; with a far entry (column 0 not a run)
 // or a gap inside a column, the runs are not recorded and the product falls back to the row
 // form, still right.
-TEST(IntegratorsPatternOps, RowFormFromColumnRunsIsTheRowForm) {
+TEST(IntegratorsPatternOps, ResidualFromColumnRunsIsTheRowForm) {
   const int n = 40;
   const SparseMatrix with_far = band(n, 3, true);
   SparseMatrix runs = with_far;
@@ -80,8 +80,8 @@ TEST(IntegratorsPatternOps, RowFormFromColumnRunsIsTheRowForm) {
   for (const Case& c : {Case{&runs, true}, Case{&with_far, false}, Case{&gap, false}}) {
     const ContiguousColumns columns(*c.A);
     EXPECT_EQ(columns.contiguous(), c.contiguous);
-    Eigen::VectorXd planned = y0, rows = y0;
-    subtract_symmetric_product(columns, *c.A, x, planned);
+    Eigen::VectorXd planned(n), rows = y0;
+    symmetric_residual(columns, y0, *c.A, x, planned);
     subtract_symmetric_product(*c.A, x, rows);
     for (int i = 0; i < n; ++i) ASSERT_EQ(planned[i], rows[i]) << i;
     const Eigen::VectorXd dense = y0 - Eigen::MatrixXd(*c.A) * x;
