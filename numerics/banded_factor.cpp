@@ -97,6 +97,27 @@ void BandedFactor::analyze(const Eigen::SparseMatrix<double>& pattern, Kind kind
       target_.push_back(position_[p]);
     }
   }
+  // Columns whose lower part is one run from the diagonal down: the refill copies each as a
+  // block (at 1e5 elements the entry-by-entry index pairs are 6.4 MB read per refill).
+  by_columns_ = kind_ != Kind::lu && ldab_ <= 255;
+  run_first_.assign(by_columns_ ? static_cast<std::size_t>(n_) : 0, 0);
+  run_count_.assign(by_columns_ ? static_cast<std::size_t>(n_) : 0, 0);
+  for (int j = 0; j < n_ && by_columns_; ++j) {
+    int count = 0;
+    for (int p = outer[j]; p < outer[j + 1]; ++p) {
+      const int i = inner[p];
+      if (i < j) continue;
+      if (count == 0) run_first_[j] = p;
+      if (i != j + count || p != run_first_[j] + count) by_columns_ = false;
+      ++count;
+    }
+    if (count == 0) by_columns_ = false;  // no diagonal entry
+    run_count_[j] = static_cast<unsigned char>(count);
+  }
+  if (!by_columns_) {
+    run_first_.clear();
+    run_count_.clear();
+  }
   // A gap inside a column's stored rows of the lower triangle (a place between two entries
   // of one column) lies inside the row envelope, where L D L^T fills: such a band is cleared
   // before each refill. Below a column's last entry there is no fill (the rows there start
@@ -132,11 +153,8 @@ int BandedFactor::factorize(const Eigen::SparseMatrix<double>& A) {
   if (clear_ || gaps_) std::fill(ab_.begin(), ab_.end(), 0.0);
   clear_ = kind_ == Kind::lu;
   const double* a = A.valuePtr();
-  const int* src = source_.data();
-  const int* dst = target_.data();
   double* ab = ab_.data();
-  const std::size_t entries = source_.size();
-  for (std::size_t k = 0; k < entries; ++k) ab[dst[k]] = a[src[k]];
+  load(a);
   int info = 0;
   if (n_ == 0) return 0;
   if (!lapack_) {
@@ -148,7 +166,7 @@ int BandedFactor::factorize(const Eigen::SparseMatrix<double>& A) {
       // cleared first: past a zero pivot the twisted chains wrote 0 * inf into the places
       // outside the pattern, which a reload of the pattern's places would leave.
       std::fill(ab_.begin(), ab_.end(), 0.0);
-      for (std::size_t k = 0; k < entries; ++k) ab[dst[k]] = a[src[k]];
+      load(a);
       info = factor_kernel(0);
     }
     if (info != 0) clear_ = true;
@@ -172,6 +190,51 @@ int BandedFactor::factorize(const Eigen::SparseMatrix<double>& A) {
   if (info != 0) clear_ = true;
   factored_ = info == 0;
   return info;
+}
+
+void BandedFactor::load(const double* __restrict a) {
+  double* __restrict ab = ab_.data();
+  if (!by_columns_) {
+    const int* src = source_.data();
+    const int* dst = target_.data();
+    const std::size_t entries = source_.size();
+    for (std::size_t k = 0; k < entries; ++k) ab[dst[k]] = a[src[k]];
+    return;
+  }
+  const int* __restrict first = run_first_.data();
+  const unsigned char* __restrict count = run_count_.data();
+  if (kind_ == Kind::tridiagonal) {  // d_j at j, e_j at n + j
+    for (int j = 0; j < n_; ++j) {
+      ab[j] = a[first[j]];
+      if (count[j] > 1) ab[n_ + j] = a[first[j] + 1];
+    }
+    return;
+  }
+  switch (ldab_) {  // the kernels' widths with a fixed-length copy of a full column
+    case 1: load_columns<1>(a, first, count, ab); return;
+    case 2: load_columns<2>(a, first, count, ab); return;
+    case 3: load_columns<3>(a, first, count, ab); return;
+    case 4: load_columns<4>(a, first, count, ab); return;
+    case 5: load_columns<5>(a, first, count, ab); return;
+  }
+  for (int j = 0; j < n_; ++j) {  // AB(1 + i - j, j) = A(i, j)
+    const double* __restrict from = a + first[j];
+    double* __restrict to = ab + static_cast<std::size_t>(j) * ldab_;
+    for (int t = 0; t < count[j]; ++t) to[t] = from[t];
+  }
+}
+
+template <int LD>
+void BandedFactor::load_columns(const double* __restrict a, const int* __restrict first,
+                                const unsigned char* __restrict count, double* __restrict ab) const {
+  for (int j = 0; j < n_; ++j, ab += LD) {  // AB(1 + i - j, j) = A(i, j)
+    const double* __restrict from = a + first[j];
+    if (count[j] == LD) {
+      for (int t = 0; t < LD; ++t) ab[t] = from[t];
+    } else {
+      for (int t = 0; t < count[j]; ++t) ab[t] = from[t];
+    }
+  }
 }
 
 // The kernels factor in a twisted order (the twisted, "burn at both ends" factorization of a

@@ -70,6 +70,10 @@ class BandedFactor {
   Band band() const { return band_; }
   /// True if LAPACK factors and solves (false: this file's loops).
   bool uses_lapack() const { return lapack_; }
+  /// True if the refill copies each column's lower run of values as a block (every column's
+  /// stored rows from the diagonal down are one run, as in a chain's band), false if it goes
+  /// entry by entry through the place of each.
+  bool loads_by_columns() const { return by_columns_; }
 
  private:
   int factor_kernel(int split);
@@ -79,6 +83,12 @@ class BandedFactor {
   void solve_band(double* __restrict x) const;
   int factor_tridiagonal(int split);
   void solve_tridiagonal(double* __restrict x) const;
+  // Copies A's values (a) into their places in ab_.
+  void load(const double* __restrict a);
+  // load()'s column blocks for a band of leading dimension LD.
+  template <int LD>
+  void load_columns(const double* __restrict a, const int* __restrict first,
+                    const unsigned char* __restrict count, double* __restrict ab) const;
 
   Kind kind_ = Kind::cholesky;
   Band band_;
@@ -87,6 +97,11 @@ class BandedFactor {
   std::vector<double> ab_;     // band storage (cholesky, lu), or d then e (tridiagonal)
   std::vector<int> position_;  // place in ab_ of each pattern entry, or -1 (other triangle)
   std::vector<int> source_, target_;  // the entries with a place: value index -> ab_ index
+  // by_columns_: column j's lower values are a[run_first_[j] + t], t < run_count_[j], rows
+  // j + t, so the refill reads one index per column instead of two per entry.
+  bool by_columns_ = false;
+  std::vector<int> run_first_;
+  std::vector<unsigned char> run_count_;
   std::vector<int> ipiv_;      // lu's row interchanges
   std::vector<double> inv_d_;  // 1 / d_j of this file's L D L^T kernels
   int split_ = 0;       // first middle row of the kernels' twisted order, 0: natural order

@@ -147,7 +147,8 @@ TEST(NumericsBandedFactor, GeneralBandLuAndKlu) {
 
 // Three rounds of changed values on one analysed pattern, each factored into the band that
 // holds the last factor: the solution against the dense L L^T to 1e-14 relative, for
-// half-bandwidths 0 to 5, both kernels and the three kinds of pattern. With a gap inside a
+// half-bandwidths 0 to 5, both kernels and the three kinds of pattern (the first two loaded
+// column by column, the gaps entry by entry). With a gap inside a
 // column the second round read the first factor's fill as an entry of A (0.1 to 0.2 %
 // error) until such a band was cleared before each refill.
 TEST(NumericsBandedFactor, ARefilledBandFactorsTheNewValues) {
@@ -159,6 +160,8 @@ TEST(NumericsBandedFactor, ARefilledBandFactorsTheNewValues) {
         SparseMatrix A = spd_band(n, kd, holes == 1, holes == 2);
         BandedFactor f;
         f.analyze(A, kd <= 1 ? BandedFactor::Kind::tridiagonal : BandedFactor::Kind::cholesky, kernel);
+        // Columns that are runs from the diagonal down are loaded as blocks; a gap is not a run.
+        EXPECT_EQ(f.loads_by_columns(), holes != 2) << "kd " << kd << " holes " << holes;
         for (int round = 0; round < 3; ++round) {
           for (int p = 0; p < A.nonZeros(); ++p) A.valuePtr()[p] *= 1.0 + 0.01 * round;
           ASSERT_EQ(f.factorize(A), 0);
