@@ -156,8 +156,8 @@ void EffectiveSolver::analyze(const SparseMatrix& pattern, bool symmetric) {
   solves_since_factor_ = 0;
 }
 
-void EffectiveSolver::set_matrix(double c_m, const SparseMatrix& M, double c_c,
-                                 const SparseMatrix& C, double c_k, const SparseMatrix& K) {
+void EffectiveSolver::require_pattern(const SparseMatrix& M, const SparseMatrix& C,
+                                      const SparseMatrix& K) const {
   if (!analyzed_) throw std::logic_error("EffectiveSolver::set_matrix before analyze()");
   // Cheap per-step guard; the element-by-element pattern check belongs to set-up.
   if (M.nonZeros() != S_.nonZeros() || C.nonZeros() != S_.nonZeros() ||
@@ -165,9 +165,13 @@ void EffectiveSolver::set_matrix(double c_m, const SparseMatrix& M, double c_c,
     throw std::invalid_argument(
         "EffectiveSolver::set_matrix: matrices do not share the analysed pattern");
   }
+}
+
+void EffectiveSolver::set_matrix(double c_m, const SparseMatrix& M, double c_c,
+                                 const SparseMatrix& C, double c_k, const SparseMatrix& K) {
+  require_pattern(M, C, K);
   const Eigen::Index nnz = S_.nonZeros();
   double* s = S_.valuePtr();
-  s_stale_ = false;
   const double* m = M.valuePtr();
   const double* c = C.valuePtr();
   const double* k = K.valuePtr();
@@ -184,6 +188,53 @@ void EffectiveSolver::set_matrix(double c_m, const SparseMatrix& M, double c_c,
     case 6: combine<false, true, true>(s, nnz, c_m, m, c_c, c, c_k, k); break;
     default: combine<true, true, true>(s, nnz, c_m, m, c_c, c, c_k, k); break;
   }
+  settle(c_m, M, c_c, C, c_k, K);
+}
+
+void EffectiveSolver::set_matrix_with_residual(double c_m, const SparseMatrix& M, const SparseMatrix& C,
+                                               double c_k, const SparseMatrix& K,
+                                               const ContiguousColumns& columns, const Eigen::VectorXd& f,
+                                               const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+  require_pattern(M, C, K);
+  const int n = static_cast<int>(K.cols());
+  const bool large = static_cast<std::size_t>(S_.nonZeros()) * sizeof(double) > kFusedBytes;
+  if (!large || c_m == 0.0 || c_k == 0.0 || !columns.contiguous() ||
+      columns.first_rows().size() != static_cast<std::size_t>(n)) {
+    symmetric_residual(columns, f, K, x, y);
+    set_matrix(c_m, M, 0.0, C, c_k, K);
+    return;
+  }
+  const int* __restrict outer = K.outerIndexPtr();
+  const int* __restrict first = columns.first_rows().data();
+  const double* __restrict m = M.valuePtr();
+  const double* __restrict k = K.valuePtr();
+  const double* __restrict xs = x.data();
+  const double* __restrict fs = f.data();
+  double* __restrict s = S_.valuePtr();
+  double* __restrict ys = y.data();
+  for (int j = 0; j < n; ++j) {
+    const int begin = outer[j], count = outer[j + 1] - begin;
+    const double* __restrict xx = xs + first[j];
+    double sum = 0.0;
+    for (int t = 0; t < count; ++t) {
+      const double kt = k[begin + t];
+      // combine's sums and symmetric_residual's, term for term.
+      double value = 0.0;
+      value += c_m * m[begin + t];
+      value += c_k * kt;
+      s[begin + t] = value;
+      sum += kt * xx[t];
+    }
+    ys[j] = count == 0 ? fs[j] : fs[j] - sum;
+  }
+  settle(c_m, M, 0.0, C, c_k, K);
+}
+
+void EffectiveSolver::settle(double c_m, const SparseMatrix& M, double c_c, const SparseMatrix& C,
+                             double c_k, const SparseMatrix& K) {
+  const Eigen::Index nnz = S_.nonZeros();
+  const double* s = S_.valuePtr();
+  s_stale_ = false;
   coefficients_[0] = c_m;
   coefficients_[1] = c_c;
   coefficients_[2] = c_k;

@@ -1,6 +1,7 @@
 // Solves S x = b for the effective matrix S = c_m M + c_c C + c_k K of a time step.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "dynamics/integrators/linear_solver.h"
+#include "dynamics/integrators/pattern_ops.h"
 #include "dynamics/integrators/second_order_system.h"
 
 namespace vmbeam::dyn {
@@ -131,6 +133,20 @@ class EffectiveSolver {
   void set_matrix(double c_m, const SparseMatrix& M, double c_c, const SparseMatrix& C, double c_k,
                   const SparseMatrix& K);
 
+  /// set_matrix(c_m, M, 0, C, c_k, K) of an undamped symmetric system together with its
+  /// right-hand side y = f - K x (by rows, as symmetric_residual): the same doubles as
+  /// symmetric_residual(columns, f, K, x, y) followed by set_matrix. Where S's values exceed
+  /// kFusedBytes both are formed in one pass over K, which is then read once instead of twice;
+  /// smaller values stay in cache between two flat passes, which are faster there. `columns`
+  /// are the analysed pattern's (ContiguousColumns); y aliases neither f nor x.
+  void set_matrix_with_residual(double c_m, const SparseMatrix& M, const SparseMatrix& C, double c_k,
+                                const SparseMatrix& K, const ContiguousColumns& columns,
+                                const Eigen::VectorXd& f, const Eigen::VectorXd& x, Eigen::VectorXd& y);
+  /// The size of S's value array above which set_matrix_with_residual takes its one pass
+  /// (docs/benchmark.md: at 1e5 elements, 9.6 MB, one pass is 4 % faster; at 100 and 1,000
+  /// elements, 10 and 100 kB, 6-8 % slower).
+  static constexpr std::size_t kFusedBytes = std::size_t{4} << 20;
+
   /// Solves S x = b for the S of the last set_matrix(); x must be pre-sized and not alias b.
   /// Throws FactorizationError if S cannot be factored.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x);
@@ -155,6 +171,11 @@ class EffectiveSolver {
   RefactorPolicy policy() const { return policy_; }
 
  private:
+  // The checks of set_matrix's shared pattern; after S is formed, the comparison with the
+  // factored values and the symmetry check.
+  void require_pattern(const SparseMatrix& M, const SparseMatrix& C, const SparseMatrix& K) const;
+  void settle(double c_m, const SparseMatrix& M, double c_c, const SparseMatrix& C, double c_k,
+              const SparseMatrix& K);
   void refactor();
   bool coefficients_drifted() const;
   bool pcg(const Eigen::VectorXd& b, Eigen::VectorXd& x);

@@ -165,18 +165,19 @@ void GeneralizedAlpha::step(double& t, double dt) {
   // M a + C (v* + c_c a) + K (u* + c_k a) = f at t_{n+1}.
   // An undamped system (has_damping() false) skips the zero values of C.
   const bool damped = system_.has_damping();
+  const SecondOrderSystem::ScaledMatrix M = system_.scaled_mass();
   if (symmetric_ && !damped) {
     // Rows as columns: one dot product per row instead of a chain of updates of each y_i,
-    // with f read in the same pass.
-    symmetric_residual(columns_, system_.force(), system_.stiffness(), u_, rhs_);
+    // with f read in the same pass (and S formed in it, for a large S).
+    solver_.set_matrix_with_residual(M.scale, *M.matrix, system_.damping(), c_k, system_.stiffness(),
+                                     columns_, system_.force(), u_, rhs_);
   } else {
     rhs_ = system_.force();
     if (symmetric_) subtract_symmetric_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
     else if (damped) subtract_products(system_.damping(), v_, system_.stiffness(), u_, rhs_);
     else subtract_product(system_.stiffness(), u_, rhs_);
+    solver_.set_matrix(M.scale, *M.matrix, damped ? c_c : 0.0, system_.damping(), c_k, system_.stiffness());
   }
-  const SecondOrderSystem::ScaledMatrix M = system_.scaled_mass();
-  solver_.set_matrix(M.scale, *M.matrix, damped ? c_c : 0.0, system_.damping(), c_k, system_.stiffness());
   solver_.solve(rhs_, x_);
   if (plain) {
     // Both correctors in one pass; b = a needs no copy (algorithmic_acceleration() gives a).

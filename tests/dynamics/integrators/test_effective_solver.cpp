@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "dynamics/integrators/effective_solver.h"
 #include "frame_chain.h"
@@ -66,6 +68,65 @@ void expect_same_answer(const Problem& p, double s, const Eigen::VectorXd& x, do
   const Eigen::VectorXd x_fresh = fresh_solution(p, s);
   EXPECT_LE(backward_error(S, x_fresh, p.b), 1e-15);
   EXPECT_LE(energy_difference(S, x, x_fresh), 10.0 * tol);
+}
+
+// A symmetric band of half-bandwidth 3 (a chain's pattern: every column one run of rows),
+// diagonally dominant, values set by `shift`.
+SparseMatrix chain_band(int n, double shift) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (int j = 0; j < n; ++j) {
+    t.emplace_back(j, j, 4.0 + shift + std::cos(j));
+    for (int i = j + 1; i <= std::min(n - 1, j + 3); ++i) {
+      const double v = 0.3 * std::sin(shift * i + j);
+      t.emplace_back(i, j, v);
+      t.emplace_back(j, i, v);
+    }
+  }
+  SparseMatrix A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  A.makeCompressed();
+  return A;
+}
+
+// set_matrix_with_residual against symmetric_residual followed by set_matrix: the same S and
+// the same right-hand side to the last bit, both below kFusedBytes (two passes) and above it
+// (one pass over K), hence the same solution; a non-symmetric K is refused on both paths.
+TEST(IntegratorsSolver, MatrixWithResidualIsResidualThenMatrix) {
+  for (int n : {200, 80000}) {
+    const SparseMatrix M = chain_band(n, 0.5), K = chain_band(n, 2.0);
+    SparseMatrix C = M;
+    C.coeffs().setZero();
+    const bool large = static_cast<std::size_t>(M.nonZeros()) * sizeof(double) > EffectiveSolver::kFusedBytes;
+    EXPECT_EQ(large, n == 80000);
+    const ContiguousColumns columns(M);
+    ASSERT_TRUE(columns.contiguous());
+    const Eigen::VectorXd f = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0).array().sin();
+    const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(n, 3.0, -2.0).array().cos();
+    const double c_m = 0.75, c_k = 1.3e-2;
+    EffectiveSolver one, two;
+    one.analyze(M);
+    two.analyze(M);
+    Eigen::VectorXd y1(n), y2(n);
+    one.set_matrix_with_residual(c_m, M, C, c_k, K, columns, f, x, y1);
+    symmetric_residual(columns, f, K, x, y2);
+    two.set_matrix(c_m, M, 0.0, C, c_k, K);
+    for (int i = 0; i < n; ++i) ASSERT_EQ(y1[i], y2[i]) << "n " << n << " row " << i;
+    const SparseMatrix& S1 = one.matrix();
+    const SparseMatrix& S2 = two.matrix();
+    for (Eigen::Index p = 0; p < S1.nonZeros(); ++p) ASSERT_EQ(S1.valuePtr()[p], S2.valuePtr()[p]) << p;
+    // The right-hand side against a dense product (n = 200 only: the large one is too big).
+    if (!large) {
+      const Eigen::VectorXd dense = f - Eigen::MatrixXd(K) * x;
+      EXPECT_LT((y1 - dense).cwiseAbs().maxCoeff(), 1e-14 * (f.cwiseAbs().maxCoeff() + 6.0));
+    }
+    Eigen::VectorXd a1(n), a2(n);
+    one.solve(y1, a1);
+    two.solve(y2, a2);
+    EXPECT_EQ((a1 - a2).cwiseAbs().maxCoeff(), 0.0);
+    SparseMatrix skew = K;
+    skew.valuePtr()[skew.outerIndexPtr()[7] + 1] *= 1.5;  // one entry of column 7 below its diagonal
+    EXPECT_THROW(one.set_matrix_with_residual(c_m, M, C, c_k, skew, columns, f, x, y1), NonSymmetricMatrixError);
+  }
 }
 
 TEST(IntegratorsSolver, PcgWithOldFactorMatchesFreshFactorization) {
