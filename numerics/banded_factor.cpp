@@ -89,14 +89,6 @@ void BandedFactor::analyze(const Eigen::SparseMatrix<double>& pattern, Kind kind
       }
     }
   }
-  source_.clear();
-  target_.clear();
-  for (std::size_t p = 0; p < position_.size(); ++p) {
-    if (position_[p] >= 0) {
-      source_.push_back(static_cast<int>(p));
-      target_.push_back(position_[p]);
-    }
-  }
   // Columns whose lower part is one run from the diagonal down: the refill copies each as a
   // block (at 1e5 elements the entry-by-entry index pairs are 6.4 MB read per refill).
   by_columns_ = kind_ != Kind::lu && ldab_ <= 255;
@@ -114,9 +106,21 @@ void BandedFactor::analyze(const Eigen::SparseMatrix<double>& pattern, Kind kind
     if (count == 0) by_columns_ = false;  // no diagonal entry
     run_count_[j] = static_cast<unsigned char>(count);
   }
-  if (!by_columns_) {
+  // The entry-by-entry map, for the patterns that are not column runs only.
+  source_.clear();
+  target_.clear();
+  if (by_columns_) {
+    source_.shrink_to_fit();
+    target_.shrink_to_fit();
+  } else {
     run_first_.clear();
     run_count_.clear();
+    for (std::size_t p = 0; p < position_.size(); ++p) {
+      if (position_[p] >= 0) {
+        source_.push_back(static_cast<int>(p));
+        target_.push_back(position_[p]);
+      }
+    }
   }
   // A gap inside a column's stored rows of the lower triangle (a place between two entries
   // of one column) lies inside the row envelope, where L D L^T fills: such a band is cleared

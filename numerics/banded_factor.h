@@ -96,7 +96,7 @@ class BandedFactor {
   int ldab_ = 0;               // leading dimension of the band array
   std::vector<double> ab_;     // band storage (cholesky, lu), or d then e (tridiagonal)
   std::vector<int> position_;  // place in ab_ of each pattern entry, or -1 (other triangle)
-  std::vector<int> source_, target_;  // the entries with a place: value index -> ab_ index
+  std::vector<int> source_, target_;  // the entries with a place: value index -> ab_ index (!by_columns_)
   // by_columns_: column j's lower values are a[run_first_[j] + t], t < run_count_[j], rows
   // j + t, so the refill reads one index per column instead of two per entry.
   bool by_columns_ = false;

@@ -133,9 +133,8 @@ void GeneralizedAlpha::step(double& t, double dt) {
   // are skipped (the same values: the terms skipped are exact zeros), and both predictors
   // are taken in one pass over u, v and a (the same expressions, so the same doubles: at
   // 1e5 elements the vectors no longer stay in cache, and each pass is a trip to memory).
-  const bool plain = plain_;
   const Eigen::Index n = u_.size();
-  if (plain) {
+  if (plain_) {
     double* __restrict u = u_.data();
     double* __restrict v = v_.data();
     const double* __restrict a = a_.data();
@@ -179,7 +178,7 @@ void GeneralizedAlpha::step(double& t, double dt) {
     solver_.set_matrix(M.scale, *M.matrix, damped ? c_c : 0.0, system_.damping(), c_k, system_.stiffness());
   }
   solver_.solve(rhs_, x_);
-  if (plain) {
+  if (plain_) {
     // Both correctors in one pass; b = a needs no copy (algorithmic_acceleration() gives a).
     double* __restrict u = u_.data();
     double* __restrict v = v_.data();
